@@ -1,0 +1,48 @@
+// hoverlab: from synchronized high-speed footage of a hovering moth to 3D tracks, kinematics,
+// fitted controllers and simulations. This file only dispatches; each subcommand lives in its
+// own file and the numerics live in the libraries.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <vector>
+
+#include "app/commands.h"
+#include "core/input_error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"hoverlab — multi-camera reconstruction, flight kinematics and simulation of hovering moths"};
+  app.set_version_flag("--version", std::string("hoverlab ") + HOVERLAB_VERSION);
+  app.require_subcommand(1);
+  std::vector<std::pair<CLI::App*, hoverlab::app::Runner>> commands;
+  auto add = [&](const char* name, const char* description, auto add_command) {
+    CLI::App* sub = app.add_subcommand(name, description);
+    commands.emplace_back(sub, add_command(*sub));
+  };
+  add("calibrate", "DLT coefficients of each camera from a calibration object (DLTcal)",
+      hoverlab::app::AddCalibrateCommand);
+  add("reconstruct", "3D points and DLT residuals from digitized 2D points (DLTdv)",
+      hoverlab::app::AddReconstructCommand);
+  add("camera", "each camera's centre, orientation, principal point and distance from its DLT coefficients",
+      hoverlab::app::AddCameraCommand);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help, --version
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;  // a malformed command line is bad input too
+  }
+  try {
+    for (auto& [sub, run] : commands) {
+      if (sub->parsed()) return run();
+    }
+  } catch (const hoverlab::InputError& e) {
+    std::fprintf(stderr, "hoverlab: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hoverlab: internal error: %s\n", e.what());
+    return 1;
+  }
+  return 1;
+}

@@ -1,0 +1,53 @@
+#include "core/atomic_output.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "core/input_error.h"
+
+namespace hoverlab {
+
+AtomicOutputGroup::~AtomicOutputGroup() {
+  if (committed_) return;
+  for (auto& file : files_) {
+    file->stream.close();
+    std::error_code ignored;
+    std::filesystem::remove(file->temp_path, ignored);
+  }
+}
+
+std::ostream& AtomicOutputGroup::Open(const std::string& final_path) {
+  auto file = std::make_unique<File>();
+  file->final_path = final_path;
+  // The process id keeps two runs writing the same output from sharing a temporary.
+  file->temp_path = final_path + ".tmp." + std::to_string(::getpid());
+  file->stream.open(file->temp_path, std::ios::binary | std::ios::trunc);
+  if (!file->stream) throw InputError::In(final_path, "cannot open for writing (does its folder exist?)");
+  file->stream.precision(17);
+  files_.push_back(std::move(file));
+  return files_.back()->stream;
+}
+
+void AtomicOutputGroup::Commit() {
+  for (auto& file : files_) {
+    file->stream.flush();
+    if (!file->stream) throw InputError::In(file->final_path, "write failed (disk full?)");
+    file->stream.close();
+  }
+  for (auto& file : files_) {
+    std::error_code error;
+    std::filesystem::rename(file->temp_path, file->final_path, error);
+    if (error) throw InputError::In(file->final_path, "cannot rename temporary into place: " + error.message());
+  }
+  committed_ = true;
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& text) {
+  AtomicOutputGroup group;
+  group.Open(path) << text;
+  group.Commit();
+}
+
+}  // namespace hoverlab

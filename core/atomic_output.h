@@ -1,0 +1,41 @@
+// Outputs are never written in place (DESIGN.md §4): each file is written under a temporary name
+// beside its final one and renamed when the whole run has succeeded, so an interrupted or failed
+// run leaves no half-written file under a final name. A group commits several files together.
+#pragma once
+
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace hoverlab {
+
+class AtomicOutputGroup {
+ public:
+  AtomicOutputGroup() = default;
+  AtomicOutputGroup(const AtomicOutputGroup&) = delete;
+  AtomicOutputGroup& operator=(const AtomicOutputGroup&) = delete;
+  // Removes the temporaries of a group that was never committed.
+  ~AtomicOutputGroup();
+
+  // Opens FINAL_PATH's temporary for writing; throws InputError when its folder is not writable.
+  std::ostream& Open(const std::string& final_path);
+
+  // Flushes and renames every temporary to its final name; throws InputError on failure (and then
+  // removes what it can of the temporaries).
+  void Commit();
+
+ private:
+  struct File {
+    std::string final_path;
+    std::string temp_path;
+    std::ofstream stream;
+  };
+  std::vector<std::unique_ptr<File>> files_;
+  bool committed_ = false;
+};
+
+// Writes TEXT to PATH atomically.
+void WriteFileAtomically(const std::string& path, const std::string& text);
+
+}  // namespace hoverlab

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages that hoverlab's build and tests need. Idempotent: packages that
+# are already installed are skipped, so the quick-start commands can run it every time.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libeigen3-dev        # linear algebra (calib, model, flight)
+  libceres-dev         # nonlinear least squares (calibration refinement, fitting)
+  libcli11-dev         # command line of the hoverlab executable
+  nlohmann-json3-dev   # JSON configs and summaries
+  libgtest-dev libgmock-dev googletest  # unit and validation tests
+  libbenchmark-dev     # benchmarks in tests/bench
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"

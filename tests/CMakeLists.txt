@@ -1,0 +1,41 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Shared helpers for tests: synthetic camera rigs and temporary folders.
+add_library(hoverlab_test_support STATIC support/synthetic_rig.cpp support/temp_dir.cpp)
+target_link_libraries(hoverlab_test_support PUBLIC hoverlab_calib GTest::gtest)
+hoverlab_target_defaults(hoverlab_test_support)
+
+# One test binary per library; every test carries a CTest label (unit, validation or slow).
+function(hoverlab_test_binary name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} hoverlab_test_support GTest::gtest_main GTest::gmock)
+  hoverlab_target_defaults(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+hoverlab_test_binary(core_test LABEL unit
+  SOURCES core/csv_test.cpp core/csv_writer_test.cpp core/atomic_output_test.cpp
+  LIBS hoverlab_core)
+
+hoverlab_test_binary(calib_test LABEL unit
+  SOURCES calib/dlt_test.cpp calib/pinhole_test.cpp calib/calibration_test.cpp calib/triangulation_test.cpp
+          calib/distortion_test.cpp calib/frame_offsets_test.cpp calib/image_origin_test.cpp
+          calib/dltdv_files_test.cpp calib/reconstruction_test.cpp calib/residual_summary_test.cpp
+  LIBS hoverlab_calib)
+
+# The command line, run as a user runs it: exit codes, messages, outputs (and no partial outputs).
+hoverlab_test_binary(app_test LABEL unit SOURCES app/cli_test.cpp LIBS hoverlab_calib)
+target_compile_definitions(app_test PRIVATE HOVERLAB_EXE="$<TARGET_FILE:hoverlab>"
+                                            HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+add_dependencies(app_test hoverlab)
+
+# A generator for the shipped example (data/examples/calibration), kept so it can be remade.
+add_executable(make_calibration_example tools/make_calibration_example.cpp)
+target_link_libraries(make_calibration_example PRIVATE hoverlab_test_support)
+hoverlab_target_defaults(make_calibration_example)
+
+if(HOVERLAB_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,149 @@
+// The hoverlab executable as a user runs it: outputs, exit status 2 and one clear line for bad
+// input, and no output file left behind when a run fails.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "calib/dltdv_files.h"
+#include "tests/support/temp_dir.h"
+
+namespace hoverlab {
+namespace {
+
+using testing::ReadText;
+using testing::TempDir;
+
+const std::string kExample = std::string(HOVERLAB_DATA_DIR) + "/examples/calibration/";
+
+struct RunResult {
+  int status = -1;
+  std::string output;  // stdout and stderr together
+};
+
+RunResult Hoverlab(const std::string& args) {
+  const std::string command = std::string(HOVERLAB_EXE) + " " + args + " 2>&1";
+  RunResult run;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) return run;
+  char buffer[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) run.output.append(buffer, n);
+  const int status = ::pclose(pipe);
+  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+std::size_t FilesIn(const std::filesystem::path& dir) {
+  return static_cast<std::size_t>(std::distance(std::filesystem::directory_iterator(dir), {}));
+}
+
+TEST(CliTest, VersionAndHelp) {
+  EXPECT_EQ(Hoverlab("--version").status, 0);
+  EXPECT_NE(Hoverlab("--version").output.find("hoverlab 0."), std::string::npos);
+  for (const char* command : {"calibrate", "reconstruct", "camera"}) {
+    const RunResult help = Hoverlab(std::string(command) + " --help");
+    EXPECT_EQ(help.status, 0) << command;
+    EXPECT_NE(help.output.find("Usage:"), std::string::npos);
+    EXPECT_NE(help.output.find("REQUIRED"), std::string::npos);
+  }
+  EXPECT_EQ(Hoverlab("").status, 2);
+  EXPECT_EQ(Hoverlab("reconstruct --coefs").status, 2);
+}
+
+TEST(CliTest, CalibrateThenReconstructTheShippedExample) {
+  TempDir dir;
+  const std::string coefs = dir.File("coefs.csv");
+  const RunResult calibrate = Hoverlab("calibrate --object " + kExample + "frame.csv --points " + kExample +
+                                 "cal_xypts.csv --out " + coefs + " --refine --report " + dir.File("cal.json"));
+  ASSERT_EQ(calibrate.status, 0) << calibrate.output;
+  EXPECT_NE(calibrate.output.find("rms_per_coordinate_px"), std::string::npos);
+  ASSERT_EQ(ReadDltCoefficients(coefs).size(), 4u);
+
+  const RunResult reconstruct = Hoverlab("reconstruct --coefs " + coefs + " --points " + kExample +
+                                   "trial_xypts.csv --out " + dir.File("trial_"));
+  ASSERT_EQ(reconstruct.status, 0) << reconstruct.output;
+  const PointTracks3d xyz = ReadXyzpts(dir.File("trial_xyzpts.csv"));
+  const PointTracks3d truth = ReadXyzpts(kExample + "truth_xyzpts.csv");
+  ASSERT_EQ(xyz.x_in_lab.size(), truth.x_in_lab.size());
+  double sum = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < xyz.x_in_lab.size(); ++i) {
+    if (!xyz.x_in_lab[i].allFinite()) continue;
+    sum += (xyz.x_in_lab[i] - truth.x_in_lab[i]).squaredNorm();
+    ++n;
+  }
+  // 0.5 px digitizing noise through cameras ~0.6 m away with f ≈ 1200 px: ~0.25 mm per ray, less
+  // with four cameras; a calibration error would show as millimetres.
+  EXPECT_LT(std::sqrt(sum / n), 0.5e-3);
+  EXPECT_NE(ReadText(dir.File("trial_xyzres.csv")).find("head_dltres"), std::string::npos);
+  EXPECT_NE(ReadText(dir.File("trial_reconstruct.json")).find("residual_px"), std::string::npos);
+
+  const RunResult camera = Hoverlab("camera --coefs " + coefs);
+  EXPECT_EQ(camera.status, 0);
+  EXPECT_NE(camera.output.find("principal distance"), std::string::npos);
+}
+
+struct BadInput {
+  const char* name;
+  friend void PrintTo(const BadInput& b, std::ostream* os) { *os << b.name; }
+  const char* coefs;   // file text, or nullptr for "missing file"
+  const char* points;
+  const char* expected;  // part of the message
+};
+
+class CliBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(CliBadInput, ExitsWithStatus2AClearMessageAndNoOutput) {
+  const BadInput& bad = GetParam();
+  TempDir dir;
+  std::string good_coefs;
+  for (int k = 0; k < 11; ++k) good_coefs += std::to_string(k + 1) + ".5," + std::to_string(k + 2) + "\n";
+  const std::string coefs = bad.coefs ? dir.Write("coefs.csv", std::string(bad.coefs).empty() ? good_coefs : bad.coefs)
+                                      : dir.File("absent.csv");
+  const std::string points = dir.Write("xypts.csv", bad.points);
+  std::filesystem::create_directory(dir.path() / "out");
+  const RunResult run = Hoverlab("reconstruct --coefs " + coefs + " --points " + points + " --out " +
+                           (dir.path() / "out" / "r_").string());
+  EXPECT_EQ(run.status, 2) << run.output;
+  EXPECT_NE(run.output.find(bad.expected), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find('\n'), run.output.size() - 1) << "one line: " << run.output;
+  EXPECT_EQ(FilesIn(dir.path() / "out"), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CliBadInput,
+    ::testing::Values(
+        BadInput{"missing_file", nullptr, "pt1_cam1_X,pt1_cam1_Y\n1,2\n", "absent.csv: cannot open"},
+        BadInput{"ragged_row", "", "pt1_cam1_X,pt1_cam1_Y,pt1_cam2_X,pt1_cam2_Y\n1,2,3,4\n1,2,3\n",
+                 "xypts.csv:3: expected 4 columns, found 3"},
+        BadInput{"non_numeric", "", "pt1_cam1_X,pt1_cam1_Y,pt1_cam2_X,pt1_cam2_Y\n1,2,x3,4\n",
+                 "xypts.csv:2: column 3 (pt1_cam2_X): expected a number"},
+        BadInput{"ten_coefficients", "1,2\n1,2\n1,2\n1,2\n1,2\n1,2\n1,2\n1,2\n1,2\n1,2\n",
+                 "pt1_cam1_X,pt1_cam1_Y,pt1_cam2_X,pt1_cam2_Y\n1,2,3,4\n", "expected 11 rows"},
+        BadInput{"camera_counts_disagree", "", "pt1_cam1_X,pt1_cam1_Y,pt1_cam2_X,pt1_cam2_Y,pt1_cam3_X,pt1_cam3_Y\n1,2,3,4,5,6\n",
+                 "has points for 3 cameras but"}),
+    [](const ::testing::TestParamInfo<BadInput>& param_info) { return std::string(param_info.param.name); });
+
+TEST(CliTest, CalibrateRefusesAFivePointObjectWithoutWriting) {
+  TempDir dir;
+  const std::string object = dir.Write("frame.csv", "x,y,z\n0,0,0\n1,0,0\n0,1,0\n0,0,1\n1,1,1\n");
+  const std::string points = dir.Write("cal.csv", "cam1_X,cam1_Y\n1,2\n3,4\n5,6\n7,8\n9,1\n");
+  const RunResult run = Hoverlab("calibrate --object " + object + " --points " + points + " --out " + dir.File("c.csv"));
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.output.find("cal.csv: camera 1: only 5 calibration points"), std::string::npos) << run.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.File("c.csv")));
+}
+
+TEST(CliTest, CalibrateRefusesMismatchedRowCounts) {
+  TempDir dir;
+  const std::string object = dir.Write("frame.csv", "x,y,z\n0,0,0\n1,0,0\n");
+  const std::string points = dir.Write("cal.csv", "cam1_X,cam1_Y\n1,2\n");
+  const RunResult run = Hoverlab("calibrate --object " + object + " --points " + points + " --out " + dir.File("c.csv"));
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.output.find("expected one row per object point"), std::string::npos) << run.output;
+}
+
+}  // namespace
+}  // namespace hoverlab

@@ -1,0 +1,4 @@
+find_package(benchmark REQUIRED)
+add_executable(reconstruct_bench reconstruct_bench.cpp)
+target_link_libraries(reconstruct_bench PRIVATE hoverlab_test_support benchmark::benchmark)
+hoverlab_target_defaults(reconstruct_bench)
