@@ -2,7 +2,9 @@ add_executable(hoverlab
   main.cpp
   calibrate_command.cpp
   reconstruct_command.cpp
-  camera_command.cpp)
-target_link_libraries(hoverlab PRIVATE hoverlab_calib CLI11::CLI11 nlohmann_json::nlohmann_json)
+  camera_command.cpp
+  kinematics_command.cpp)
+target_link_libraries(hoverlab PRIVATE hoverlab_calib hoverlab_tracking hoverlab_render CLI11::CLI11
+                                       nlohmann_json::nlohmann_json)
 target_compile_definitions(hoverlab PRIVATE HOVERLAB_VERSION="${PROJECT_VERSION}")
 hoverlab_target_defaults(hoverlab)

@@ -13,5 +13,6 @@ using Runner = std::function<int()>;
 Runner AddCalibrateCommand(CLI::App& app);
 Runner AddReconstructCommand(CLI::App& app);
 Runner AddCameraCommand(CLI::App& app);
+Runner AddKinematicsCommand(CLI::App& app);
 
 }  // namespace hoverlab::app

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
       hoverlab::app::AddReconstructCommand);
   add("camera", "each camera's centre, orientation, principal point and distance from its DLT coefficients",
       hoverlab::app::AddCameraCommand);
+  add("kinematics", "body pitch, half-strokes and stroke-plane angle from 3D tracks (xyzpts)",
+      hoverlab::app::AddKinematicsCommand);
 
   try {
     app.parse(argc, argv);

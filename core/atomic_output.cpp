@@ -30,8 +30,24 @@ std::ostream& AtomicOutputGroup::Open(const std::string& final_path) {
   return files_.back()->stream;
 }
 
+std::string AtomicOutputGroup::Reserve(const std::string& final_path) {
+  auto file = std::make_unique<File>();
+  file->final_path = final_path;
+  // Keep the extension last: image writers choose the format by it.
+  const std::filesystem::path path(final_path);
+  file->temp_path =
+      (path.parent_path() / (path.stem().string() + ".tmp." + std::to_string(::getpid()) + path.extension().string()))
+          .string();
+  files_.push_back(std::move(file));
+  return files_.back()->temp_path;
+}
+
 void AtomicOutputGroup::Commit() {
   for (auto& file : files_) {
+    if (!file->stream.is_open()) {
+      if (!std::filesystem::exists(file->temp_path)) throw InputError::In(file->final_path, "was not written");
+      continue;
+    }
     file->stream.flush();
     if (!file->stream) throw InputError::In(file->final_path, "write failed (disk full?)");
     file->stream.close();

@@ -20,6 +20,9 @@ class AtomicOutputGroup {
 
   // Opens FINAL_PATH's temporary for writing; throws InputError when its folder is not writable.
   std::ostream& Open(const std::string& final_path);
+  // For writers that want a file name (image libraries): returns the temporary path to write,
+  // which Commit() renames to FINAL_PATH. Commit() throws InputError if it was not written.
+  std::string Reserve(const std::string& final_path);
 
   // Flushes and renames every temporary to its final name; throws InputError on failure (and then
   // removes what it can of the temporaries).
@@ -29,7 +32,7 @@ class AtomicOutputGroup {
   struct File {
     std::string final_path;
     std::string temp_path;
-    std::ofstream stream;
+    std::ofstream stream;  // closed for reserved files
   };
   std::vector<std::unique_ptr<File>> files_;
   bool committed_ = false;

@@ -11,6 +11,8 @@ packages=(
   nlohmann-json3-dev   # JSON configs and summaries
   libgtest-dev libgmock-dev googletest  # unit and validation tests
   libbenchmark-dev     # benchmarks in tests/bench
+  libgsl-dev           # splines and filters (kinematics)
+  libmgl-dev           # MathGL 8: figures (PNG/SVG line plots, heat maps)
 )
 
 missing=()

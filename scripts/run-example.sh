@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job on shipped data: installs the dependencies, builds, then calibrates the example
-# rig from its calibration frame and reconstructs the example trial, writing into out/example/.
+# rig from its calibration frame, reconstructs the example trial and computes its flight
+# kinematics (with the Fig. 4e-style figure), writing into out/example/.
 # (Once `hoverlab replay` exists this becomes a replay of the shipped trial.)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,4 +18,6 @@ echo "== hoverlab reconstruct"
 $hoverlab reconstruct --coefs $out/coefs.csv --points $example/trial_xypts.csv --out $out/trial_
 echo "== hoverlab camera"
 $hoverlab camera --coefs $out/coefs.csv
+echo "== hoverlab kinematics"
+$hoverlab kinematics --xyzpts $out/trial_xyzpts.csv --fps 1000 --out $out/kinematics
 echo "outputs in $out/"

@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Shared helpers for tests: synthetic camera rigs and temporary folders.
-add_library(hoverlab_test_support STATIC support/synthetic_rig.cpp support/temp_dir.cpp)
+add_library(hoverlab_test_support STATIC support/synthetic_rig.cpp support/synthetic_moth.cpp support/temp_dir.cpp)
 target_link_libraries(hoverlab_test_support PUBLIC hoverlab_calib GTest::gtest)
 hoverlab_target_defaults(hoverlab_test_support)
 
@@ -25,8 +25,16 @@ hoverlab_test_binary(calib_test LABEL unit
           calib/dltdv_files_test.cpp calib/reconstruction_test.cpp calib/residual_summary_test.cpp
   LIBS hoverlab_calib)
 
+hoverlab_test_binary(tracking_test LABEL unit
+  SOURCES tracking/gap_filling_test.cpp tracking/smoothing_test.cpp tracking/half_strokes_test.cpp
+          tracking/lab_frame_test.cpp tracking/stroke_plane_test.cpp tracking/wing_angles_test.cpp
+          tracking/kinematics_test.cpp tracking/kinematics_files_test.cpp tracking/trial_test.cpp
+  LIBS hoverlab_tracking)
+
+hoverlab_test_binary(render_test LABEL unit SOURCES render/line_plot_test.cpp LIBS hoverlab_render)
+
 # The command line, run as a user runs it: exit codes, messages, outputs (and no partial outputs).
-hoverlab_test_binary(app_test LABEL unit SOURCES app/cli_test.cpp LIBS hoverlab_calib)
+hoverlab_test_binary(app_test LABEL unit SOURCES app/cli_test.cpp app/kinematics_cli_test.cpp LIBS hoverlab_calib)
 target_compile_definitions(app_test PRIVATE HOVERLAB_EXE="$<TARGET_FILE:hoverlab>"
                                             HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 add_dependencies(app_test hoverlab)

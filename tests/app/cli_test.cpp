@@ -1,67 +1,50 @@
 // The hoverlab executable as a user runs it: outputs, exit status 2 and one clear line for bad
 // input, and no output file left behind when a run fails.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
 
 #include "calib/dltdv_files.h"
+#include "tests/app/run_hoverlab.h"
 #include "tests/support/temp_dir.h"
 
 namespace hoverlab {
 namespace {
 
+using testing::CommandResult;
 using testing::ReadText;
 using testing::TempDir;
 
 const std::string kExample = std::string(HOVERLAB_DATA_DIR) + "/examples/calibration/";
-
-struct RunResult {
-  int status = -1;
-  std::string output;  // stdout and stderr together
-};
-
-RunResult Hoverlab(const std::string& args) {
-  const std::string command = std::string(HOVERLAB_EXE) + " " + args + " 2>&1";
-  RunResult run;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return run;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) run.output.append(buffer, n);
-  const int status = ::pclose(pipe);
-  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
 
 std::size_t FilesIn(const std::filesystem::path& dir) {
   return static_cast<std::size_t>(std::distance(std::filesystem::directory_iterator(dir), {}));
 }
 
 TEST(CliTest, VersionAndHelp) {
-  EXPECT_EQ(Hoverlab("--version").status, 0);
-  EXPECT_NE(Hoverlab("--version").output.find("hoverlab 0."), std::string::npos);
+  EXPECT_EQ(testing::RunHoverlab("--version").status, 0);
+  EXPECT_NE(testing::RunHoverlab("--version").output.find("hoverlab 0."), std::string::npos);
   for (const char* command : {"calibrate", "reconstruct", "camera"}) {
-    const RunResult help = Hoverlab(std::string(command) + " --help");
+    const CommandResult help = testing::RunHoverlab(std::string(command) + " --help");
     EXPECT_EQ(help.status, 0) << command;
     EXPECT_NE(help.output.find("Usage:"), std::string::npos);
     EXPECT_NE(help.output.find("REQUIRED"), std::string::npos);
   }
-  EXPECT_EQ(Hoverlab("").status, 2);
-  EXPECT_EQ(Hoverlab("reconstruct --coefs").status, 2);
+  EXPECT_EQ(testing::RunHoverlab("").status, 2);
+  EXPECT_EQ(testing::RunHoverlab("reconstruct --coefs").status, 2);
 }
 
 TEST(CliTest, CalibrateThenReconstructTheShippedExample) {
   TempDir dir;
   const std::string coefs = dir.File("coefs.csv");
-  const RunResult calibrate = Hoverlab("calibrate --object " + kExample + "frame.csv --points " + kExample +
+  const CommandResult calibrate = testing::RunHoverlab("calibrate --object " + kExample + "frame.csv --points " + kExample +
                                  "cal_xypts.csv --out " + coefs + " --refine --report " + dir.File("cal.json"));
   ASSERT_EQ(calibrate.status, 0) << calibrate.output;
   EXPECT_NE(calibrate.output.find("rms_per_coordinate_px"), std::string::npos);
   ASSERT_EQ(ReadDltCoefficients(coefs).size(), 4u);
 
-  const RunResult reconstruct = Hoverlab("reconstruct --coefs " + coefs + " --points " + kExample +
+  const CommandResult reconstruct = testing::RunHoverlab("reconstruct --coefs " + coefs + " --points " + kExample +
                                    "trial_xypts.csv --out " + dir.File("trial_"));
   ASSERT_EQ(reconstruct.status, 0) << reconstruct.output;
   const PointTracks3d xyz = ReadXyzpts(dir.File("trial_xyzpts.csv"));
@@ -80,7 +63,7 @@ TEST(CliTest, CalibrateThenReconstructTheShippedExample) {
   EXPECT_NE(ReadText(dir.File("trial_xyzres.csv")).find("head_dltres"), std::string::npos);
   EXPECT_NE(ReadText(dir.File("trial_reconstruct.json")).find("residual_px"), std::string::npos);
 
-  const RunResult camera = Hoverlab("camera --coefs " + coefs);
+  const CommandResult camera = testing::RunHoverlab("camera --coefs " + coefs);
   EXPECT_EQ(camera.status, 0);
   EXPECT_NE(camera.output.find("principal distance"), std::string::npos);
 }
@@ -104,7 +87,7 @@ TEST_P(CliBadInput, ExitsWithStatus2AClearMessageAndNoOutput) {
                                       : dir.File("absent.csv");
   const std::string points = dir.Write("xypts.csv", bad.points);
   std::filesystem::create_directory(dir.path() / "out");
-  const RunResult run = Hoverlab("reconstruct --coefs " + coefs + " --points " + points + " --out " +
+  const CommandResult run = testing::RunHoverlab("reconstruct --coefs " + coefs + " --points " + points + " --out " +
                            (dir.path() / "out" / "r_").string());
   EXPECT_EQ(run.status, 2) << run.output;
   EXPECT_NE(run.output.find(bad.expected), std::string::npos) << run.output;
@@ -130,7 +113,7 @@ TEST(CliTest, CalibrateRefusesAFivePointObjectWithoutWriting) {
   TempDir dir;
   const std::string object = dir.Write("frame.csv", "x,y,z\n0,0,0\n1,0,0\n0,1,0\n0,0,1\n1,1,1\n");
   const std::string points = dir.Write("cal.csv", "cam1_X,cam1_Y\n1,2\n3,4\n5,6\n7,8\n9,1\n");
-  const RunResult run = Hoverlab("calibrate --object " + object + " --points " + points + " --out " + dir.File("c.csv"));
+  const CommandResult run = testing::RunHoverlab("calibrate --object " + object + " --points " + points + " --out " + dir.File("c.csv"));
   EXPECT_EQ(run.status, 2);
   EXPECT_NE(run.output.find("cal.csv: camera 1: only 5 calibration points"), std::string::npos) << run.output;
   EXPECT_FALSE(std::filesystem::exists(dir.File("c.csv")));
@@ -140,7 +123,7 @@ TEST(CliTest, CalibrateRefusesMismatchedRowCounts) {
   TempDir dir;
   const std::string object = dir.Write("frame.csv", "x,y,z\n0,0,0\n1,0,0\n");
   const std::string points = dir.Write("cal.csv", "cam1_X,cam1_Y\n1,2\n");
-  const RunResult run = Hoverlab("calibrate --object " + object + " --points " + points + " --out " + dir.File("c.csv"));
+  const CommandResult run = testing::RunHoverlab("calibrate --object " + object + " --points " + points + " --out " + dir.File("c.csv"));
   EXPECT_EQ(run.status, 2);
   EXPECT_NE(run.output.find("expected one row per object point"), std::string::npos) << run.output;
 }
