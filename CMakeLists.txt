@@ -22,6 +22,8 @@ find_package(nlohmann_json 3.11 REQUIRED)
 add_subdirectory(core)
 add_subdirectory(calib)
 add_subdirectory(tracking)
+add_subdirectory(sim/model)
+add_subdirectory(sim/flight)
 add_subdirectory(sim/render)
 add_subdirectory(app)
 

@@ -33,6 +33,18 @@ hoverlab_test_binary(tracking_test LABEL unit
 
 hoverlab_test_binary(render_test LABEL unit SOURCES render/line_plot_test.cpp LIBS hoverlab_render)
 
+# hoverlab_model and hoverlab_flight; the flight sources are split by capability so the aerodynamics
+# (issue 4) and the reduced dynamics (issue 5) can grow side by side.
+hoverlab_test_binary(model_test LABEL unit
+  SOURCES model/moth_model_test.cpp model/mass_properties_test.cpp
+  LIBS hoverlab_model)
+set(FLIGHT_AERO_TESTS flight/aero_derivatives_test.cpp)
+set(FLIGHT_DYNAMICS_TESTS)
+hoverlab_test_binary(flight_test LABEL unit SOURCES ${FLIGHT_AERO_TESTS} ${FLIGHT_DYNAMICS_TESTS} LIBS hoverlab_flight)
+foreach(target model_test flight_test)
+  target_compile_definitions(${target} PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endforeach()
+
 # The command line, run as a user runs it: exit codes, messages, outputs (and no partial outputs).
 hoverlab_test_binary(app_test LABEL unit SOURCES app/cli_test.cpp app/kinematics_cli_test.cpp LIBS hoverlab_calib)
 target_compile_definitions(app_test PRIVATE HOVERLAB_EXE="$<TARGET_FILE:hoverlab>"

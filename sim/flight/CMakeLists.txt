@@ -1,0 +1,8 @@
+add_library(hoverlab_flight)
+# Aerodynamics: the derivatives file, quasi-steady blade elements, trim, derivatives (issue 4).
+target_sources(hoverlab_flight PRIVATE
+  aero_derivatives.cpp)
+# Reduced longitudinal dynamics, controllers, sweeps (issue 5).
+target_sources(hoverlab_flight PRIVATE)
+target_link_libraries(hoverlab_flight PUBLIC hoverlab_model)
+hoverlab_target_defaults(hoverlab_flight)

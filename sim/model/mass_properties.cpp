@@ -1,0 +1,104 @@
+#include "sim/model/mass_properties.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+
+namespace hoverlab {
+
+WingAxes LeftWingAxes(double phi, double psi, double feathering) {
+  WingAxes axes;
+  axes.span = Eigen::Vector3d(std::sin(phi) * std::cos(psi), std::cos(phi) * std::cos(psi), std::sin(psi));
+  axes.tangent = Eigen::Vector3d(std::cos(phi), -std::sin(phi), 0.0);
+  axes.normal = axes.tangent.cross(axes.span);
+  axes.chord = std::cos(feathering) * axes.tangent + std::sin(feathering) * axes.normal;
+  return axes;
+}
+
+MassProperties ComputeMassProperties(const MothModel& model) {
+  MassProperties mp;
+  const double pi = std::numbers::pi;
+
+  // Body: ellipsoids at one density.
+  mp.body_mass_kg = model.body_mass_kg();
+  double volume = 0;
+  for (const auto& s : model.body_segments) volume += 4.0 / 3.0 * pi * s.semi_axes_m.prod();
+  mp.body_density_kg_m3 = mp.body_mass_kg / volume;
+  for (const auto& s : model.body_segments) {
+    const double m = mp.body_density_kg_m3 * 4.0 / 3.0 * pi * s.semi_axes_m.prod();
+    mp.body_com_in_body_m += m * s.center_in_body_m;
+  }
+  mp.body_com_in_body_m /= mp.body_mass_kg;
+  for (const auto& s : model.body_segments) {
+    const double m = mp.body_density_kg_m3 * 4.0 / 3.0 * pi * s.semi_axes_m.prod();
+    const double a = s.semi_axes_m.x(), c = s.semi_axes_m.z();
+    mp.body_pitch_inertia_kg_m2 += m * (a * a + c * c) / 5 + m * (s.center_in_body_m - mp.body_com_in_body_m).squaredNorm();
+  }
+
+  // Wings: midpoint quadrature over span × chord × phase.
+  const WingDescription& w = model.wing;
+  const int n_r = 200, n_c = 40, n_t = 64;  // midpoint rule: chordwise second moments low by 1/n_c²
+  const double L = w.length_m, c_mean = w.mean_chord_m, x0 = w.feathering_axis_chords;
+  mp.wing_area_m2 = 0;
+  double second_moment = 0;
+  for (int i = 0; i < n_r; ++i) {
+    const double r_hat = (i + 0.5) / n_r;
+    const double c = c_mean * w.planform.ChordOverMean(r_hat);
+    mp.wing_area_m2 += c * L / n_r;
+    second_moment += c * std::pow(r_hat * L, 2) * L / n_r;
+  }
+  mp.r2_over_R = std::sqrt(second_moment / mp.wing_area_m2) / L;
+  mp.wing_areal_density_kg_m2 = w.mass_kg / (L * c_mean);
+  mp.wing_pair_mass_kg = 2 * w.mass_kg;
+
+  // Pass 1: the cycle-mean centre of mass (x_s, z_s; the two wings' y cancel).
+  auto for_each_element = [&](auto&& visit) {
+    for (int k = 0; k < n_t; ++k) {
+      const double t = (k + 0.5) / n_t * model.period_s;
+      const WingAxes axes = LeftWingAxes(model.kinematics.positional.Value(t, model.period_s),
+                                         model.kinematics.elevation.Value(t, model.period_s),
+                                         model.kinematics.feathering.Value(t, model.period_s));
+      for (int i = 0; i < n_r; ++i) {
+        const double r_hat = (i + 0.5) / n_r;
+        const double c = c_mean * w.planform.ChordOverMean(r_hat);
+        if (c <= 0) continue;
+        for (int j = 0; j < n_c; ++j) {
+          // From the trailing edge (−(1 − x̂₀) c) to the leading edge (x̂₀ c) along the chord.
+          const double chi = (-(1 - x0) + (j + 0.5) / n_c) * c;
+          const double dm = mp.wing_areal_density_kg_m2 * (L / n_r) * (c / n_c) / n_t;  // per wing, per phase
+          const Eigen::Vector3d p = r_hat * L * axes.span + chi * axes.chord;
+          visit(p, dm);
+        }
+      }
+    }
+  };
+  Eigen::Vector2d first = Eigen::Vector2d::Zero();
+  double mass = 0;
+  for_each_element([&](const Eigen::Vector3d& p, double dm) {
+    first += dm * Eigen::Vector2d(p.x(), p.z());
+    mass += dm;
+  });
+  mp.wing_pair_com_in_stroke_plane_m = first / mass;
+  // Pass 2: pitch inertia about it (both wings: the mirror has the same x_s, z_s).
+  double inertia = 0;
+  for_each_element([&](const Eigen::Vector3d& p, double dm) {
+    inertia += 2 * dm * (Eigen::Vector2d(p.x(), p.z()) - mp.wing_pair_com_in_stroke_plane_m).squaredNorm();
+  });
+  mp.wing_pair_pitch_inertia_kg_m2 = inertia;
+
+  // The whole moth at the hover posture about its centre of mass.
+  auto rotate = [](double theta, const Eigen::Vector2d& v) {
+    return Eigen::Vector2d(std::cos(theta) * v.x() - std::sin(theta) * v.y(), std::sin(theta) * v.x() + std::cos(theta) * v.y());
+  };
+  const Eigen::Vector2d body_com = rotate(model.body_pitch_rad, mp.body_com_in_body_m);
+  const Eigen::Vector2d wing_com = rotate(model.stroke_plane_rad, mp.wing_pair_com_in_stroke_plane_m);
+  const double m_total = mp.body_mass_kg + mp.wing_pair_mass_kg;
+  const Eigen::Vector2d com = (mp.body_mass_kg * body_com + mp.wing_pair_mass_kg * wing_com) / m_total;
+  const double body_part = mp.body_pitch_inertia_kg_m2 + mp.body_mass_kg * (body_com - com).squaredNorm();
+  const double wing_part = mp.wing_pair_pitch_inertia_kg_m2 + mp.wing_pair_mass_kg * (wing_com - com).squaredNorm();
+  mp.total_pitch_inertia_kg_m2 = body_part + wing_part;
+  mp.wing_share_of_pitch_inertia = wing_part / mp.total_pitch_inertia_kg_m2;
+  return mp;
+}
+
+}  // namespace hoverlab

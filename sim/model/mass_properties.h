@@ -1,0 +1,45 @@
+// Mass properties of the moth model, as the reduced flight model of MODEL.md needs them:
+//
+// - body B: mass m_b, centre of mass d_b from the hinge in the body frame (x_b, z_b), pitch
+//   inertia I_b about its own centre of mass. The body is the model's ellipsoid segments at one
+//   uniform density, ρ_b = m_b / Σ V_i (an ellipsoid of semi-axes a, b, c along x_b, y_b, z_b has
+//   V = 4πabc/3 and pitch inertia m(a² + c²)/5 about its centre);
+// - wing pair W, averaged over the wingbeat: mass m_w, cycle-mean centre of mass d_w from the
+//   hinge in the stroke-plane frame (x_s, z_s), pitch inertia I_w about d_w, averaged over the
+//   cycle. Each wing is a thin plate of uniform areal density σ = m_wing / (L c̄) over the
+//   planform, flapping by the model's kinematics; the integrals are taken numerically.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "sim/model/moth_model.h"
+
+namespace hoverlab {
+
+struct MassProperties {
+  double body_mass_kg = 0;
+  Eigen::Vector2d body_com_in_body_m = Eigen::Vector2d::Zero();  // d_b
+  double body_pitch_inertia_kg_m2 = 0;                            // I_b
+  double body_density_kg_m3 = 0;
+  double wing_pair_mass_kg = 0;
+  Eigen::Vector2d wing_pair_com_in_stroke_plane_m = Eigen::Vector2d::Zero();  // d_w
+  double wing_pair_pitch_inertia_kg_m2 = 0;                                    // I_w
+  double wing_area_m2 = 0;          // one wing
+  double wing_areal_density_kg_m2 = 0;
+  double r2_over_R = 0;             // second-moment radius of the planform, r̂₂ = √(∫c r² dr / (S R²))
+  // The whole moth at the hover posture, about its centre of mass, and the wings' share of it.
+  double total_pitch_inertia_kg_m2 = 0;
+  double wing_share_of_pitch_inertia = 0;
+};
+
+MassProperties ComputeMassProperties(const MothModel& model);
+
+// The left wing's frame at time t in the stroke-plane frame (DESIGN of moth_model.h): span axis
+// e_r, direction of increasing φ e_t, and the chord towards the leading edge. The right wing is
+// the mirror image (y_s → −y_s).
+struct WingAxes {
+  Eigen::Vector3d span, tangent, normal, chord;
+};
+WingAxes LeftWingAxes(double positional_rad, double elevation_rad, double feathering_rad);
+
+}  // namespace hoverlab
