@@ -3,8 +3,11 @@ add_executable(hoverlab
   calibrate_command.cpp
   reconstruct_command.cpp
   camera_command.cpp
-  kinematics_command.cpp)
-target_link_libraries(hoverlab PRIVATE hoverlab_calib hoverlab_tracking hoverlab_render CLI11::CLI11
+  kinematics_command.cpp
+  trim_command.cpp
+  derivatives_command.cpp
+  figure_command.cpp)
+target_link_libraries(hoverlab PRIVATE hoverlab_calib hoverlab_tracking hoverlab_render hoverlab_flight CLI11::CLI11
                                        nlohmann_json::nlohmann_json)
 target_compile_definitions(hoverlab PRIVATE HOVERLAB_VERSION="${PROJECT_VERSION}")
 hoverlab_target_defaults(hoverlab)

@@ -14,5 +14,8 @@ Runner AddCalibrateCommand(CLI::App& app);
 Runner AddReconstructCommand(CLI::App& app);
 Runner AddCameraCommand(CLI::App& app);
 Runner AddKinematicsCommand(CLI::App& app);
+Runner AddTrimCommand(CLI::App& app);
+Runner AddDerivativesCommand(CLI::App& app);
+Runner AddFigureCommand(CLI::App& app);
 
 }  // namespace hoverlab::app

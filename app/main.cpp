@@ -24,6 +24,12 @@ int main(int argc, char** argv) {
       hoverlab::app::AddReconstructCommand);
   add("camera", "each camera's centre, orientation, principal point and distance from its DLT coefficients",
       hoverlab::app::AddCameraCommand);
+  add("trim", "adjust the moth model's named kinematic parameters to hover (quasi-steady aerodynamics)",
+      hoverlab::app::AddTrimCommand);
+  add("derivatives", "stability derivatives by central differences of cycle-averaged forces (the study's procedure)",
+      hoverlab::app::AddDerivativesCommand);
+  add("figure", "figures on their own (wingbeat: forces along the wingtip path, Fig. 6a)",
+      hoverlab::app::AddFigureCommand);
   add("kinematics", "body pitch, half-strokes and stroke-plane angle from 3D tracks (xyzpts)",
       hoverlab::app::AddKinematicsCommand);
 

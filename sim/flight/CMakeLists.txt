@@ -1,8 +1,11 @@
 add_library(hoverlab_flight)
 # Aerodynamics: the derivatives file, quasi-steady blade elements, trim, derivatives (issue 4).
 target_sources(hoverlab_flight PRIVATE
-  aero_derivatives.cpp)
+  aero_derivatives.cpp
+  quasi_steady.cpp
+  trim.cpp
+  derivatives.cpp)
 # Reduced longitudinal dynamics, controllers, sweeps (issue 5).
 target_sources(hoverlab_flight PRIVATE)
-target_link_libraries(hoverlab_flight PUBLIC hoverlab_model)
+target_link_libraries(hoverlab_flight PUBLIC hoverlab_model Ceres::ceres)
 hoverlab_target_defaults(hoverlab_flight)

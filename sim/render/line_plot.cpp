@@ -36,9 +36,26 @@ void WriteLinePlot(const LinePlot& plot, const std::string& path) {
   graph.SetFontSizePT(9);
   graph.SubPlot(1, 1, 0, "<_");
   if (!plot.title.empty()) graph.Title(plot.title.c_str(), "", -1.4);
-  const auto [x0, x1] = PlotRange(plot, 0);
+  auto [x0, x1] = PlotRange(plot, 0);
   auto [y0, y1] = PlotRange(plot, 1);
+  for (const auto& a : plot.arrows) {
+    x0 = std::min({x0, a.x0, a.x1});
+    x1 = std::max({x1, a.x0, a.x1});
+    y0 = std::min({y0, a.y0, a.y1});
+    y1 = std::max({y1, a.y0, a.y1});
+  }
   y1 += 0.1 * static_cast<double>(plot.series.size()) * (y1 - y0);  // room for the legend above the data
+  if (plot.equal_axes) {
+    // Widen the shorter range so that data units are square on the canvas (the plot area is
+    // about as wide as the canvas and 0.8 of its height once labels are placed).
+    const double aspect = 0.8 * plot.width_px / plot.height_px;
+    const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
+    const double half_w = std::max(0.5 * (x1 - x0), 0.5 * (y1 - y0) * aspect);
+    x0 = cx - half_w;
+    x1 = cx + half_w;
+    y0 = cy - half_w / aspect;
+    y1 = cy + half_w / aspect;
+  }
   graph.SetRanges(x0, x1, y0, y1);
   graph.SetOrigin(x0, y0);
   graph.Grid("xy", "h=");
@@ -48,6 +65,7 @@ void WriteLinePlot(const LinePlot& plot, const std::string& path) {
   for (double x : plot.vertical_marks) {
     graph.Line(mglPoint(x, y0), mglPoint(x, y1), "k:");
   }
+  for (const auto& a : plot.arrows) graph.Line(mglPoint(a.x0, a.y0), mglPoint(a.x1, a.y1), a.style.c_str());
   for (const auto& series : plot.series) {
     if (series.x.empty()) continue;
     mglData x(static_cast<int>(series.x.size()), series.x.data());

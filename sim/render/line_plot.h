@@ -14,11 +14,18 @@ struct PlotSeries {
   std::string style = "b-";  // MathGL pen: colour, dash, marker (e.g. "r-2", "k o" for markers only)
 };
 
+struct PlotArrow {
+  double x0, y0, x1, y1;
+  std::string style = "r-A";  // MathGL pen; 'A' puts the arrow head at the end
+};
+
 struct LinePlot {
   std::string title, x_label, y_label;  // MathGL markup: write "\\_" for a literal underscore
   std::vector<PlotSeries> series;
   // Vertical marks across the plot (for example half-stroke boundaries), at these x.
   std::vector<double> vertical_marks;
+  std::vector<PlotArrow> arrows;
+  bool equal_axes = false;  // one unit is as long along x as along y (for drawings in space)
   int width_px = 1200, height_px = 700;
 };
 

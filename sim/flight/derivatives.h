@@ -1,0 +1,23 @@
+// Stability derivatives by the study's procedure (MODEL.md): the cycle-averaged force F̄_s and
+// moment M̄ (about the hinge, stroke-plane frame) of the flapping wings at the trim state and at
+// states perturbed by ±δu, ±δw (hinge velocity) and ±δq (pitch rate), one at a time, and central
+// differences:  X_u = (F̄_x(+δu) − F̄_x(−δu)) / (2δu), and so on. The central difference is
+// second-order: halving δ changes a smooth derivative by a quarter of its O(δ²) error.
+#pragma once
+
+#include "sim/flight/aero_derivatives.h"
+#include "sim/flight/quasi_steady.h"
+
+namespace hoverlab {
+
+struct DerivativeOptions {
+  double delta_u_m_s = 0.01, delta_w_m_s = 0.01, delta_q_rad_s = 0.01;
+  int cycle_samples = 256;
+  QuasiSteadyOptions aero;
+  void Check() const;  // throws InputError for non-positive deltas
+};
+
+// MODEL at rest is the reference state (trim it first for a meaningful F_s*, M*).
+AeroDerivatives QuasiSteadyDerivatives(const MothModel& model, const DerivativeOptions& options = {});
+
+}  // namespace hoverlab
