@@ -6,7 +6,8 @@ add_executable(hoverlab
   kinematics_command.cpp
   trim_command.cpp
   derivatives_command.cpp
-  figure_command.cpp)
+  figure_command.cpp
+  mesh_command.cpp)
 target_link_libraries(hoverlab PRIVATE hoverlab_calib hoverlab_tracking hoverlab_render hoverlab_flight CLI11::CLI11
                                        nlohmann_json::nlohmann_json)
 target_compile_definitions(hoverlab PRIVATE HOVERLAB_VERSION="${PROJECT_VERSION}")

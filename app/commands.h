@@ -17,5 +17,6 @@ Runner AddKinematicsCommand(CLI::App& app);
 Runner AddTrimCommand(CLI::App& app);
 Runner AddDerivativesCommand(CLI::App& app);
 Runner AddFigureCommand(CLI::App& app);
+Runner AddMeshCommand(CLI::App& app);
 
 }  // namespace hoverlab::app

@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
       hoverlab::app::AddTrimCommand);
   add("derivatives", "stability derivatives by central differences of cycle-averaged forces (the study's procedure)",
       hoverlab::app::AddDerivativesCommand);
+  add("mesh", "surface meshes of the moth (OBJ) with their mass properties against the model's",
+      hoverlab::app::AddMeshCommand);
   add("figure", "figures on their own (wingbeat: forces along the wingtip path, Fig. 6a)",
       hoverlab::app::AddFigureCommand);
   add("kinematics", "body pitch, half-strokes and stroke-plane angle from 3D tracks (xyzpts)",

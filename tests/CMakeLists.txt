@@ -36,9 +36,10 @@ hoverlab_test_binary(render_test LABEL unit SOURCES render/line_plot_test.cpp LI
 # hoverlab_model and hoverlab_flight; the flight sources are split by capability so the aerodynamics
 # (issue 4) and the reduced dynamics (issue 5) can grow side by side.
 hoverlab_test_binary(model_test LABEL unit
-  SOURCES model/moth_model_test.cpp model/mass_properties_test.cpp
+  SOURCES model/moth_model_test.cpp model/mass_properties_test.cpp model/mesh_test.cpp model/moth_meshes_test.cpp
   LIBS hoverlab_model)
-set(FLIGHT_AERO_TESTS flight/aero_derivatives_test.cpp)
+set(FLIGHT_AERO_TESTS flight/aero_derivatives_test.cpp flight/quasi_steady_test.cpp flight/trim_test.cpp
+                      flight/derivatives_test.cpp)
 set(FLIGHT_DYNAMICS_TESTS)
 hoverlab_test_binary(flight_test LABEL unit SOURCES ${FLIGHT_AERO_TESTS} ${FLIGHT_DYNAMICS_TESTS} LIBS hoverlab_flight)
 foreach(target model_test flight_test)

@@ -12,7 +12,11 @@ namespace hoverlab {
 
 struct DerivativeOptions {
   double delta_u_m_s = 0.01, delta_w_m_s = 0.01, delta_q_rad_s = 0.01;
-  int cycle_samples = 256;
+  // The integrand jumps where α passes 90° (the Dickinson fit has C_L(90°) = 0.10, and lift
+  // changes side there), so cycle means converge only at first order in the sample spacing;
+  // 4096 phases keep the derivatives' noise well below 1 % (halving the deltas moves none by
+  // more than 0.4 %).
+  int cycle_samples = 4096;
   QuasiSteadyOptions aero;
   void Check() const;  // throws InputError for non-positive deltas
 };

@@ -47,8 +47,11 @@ WingLoads WingLoadsAt(const MothModel& model, const PoseFunction& pose, double t
                       double side, const QuasiSteadyOptions& options) {
   const WingDescription& wing = model.wing;
   const double rho = model.air_density_kg_m3;
-  const double h = 1e-6 * model.period_s;
-  const WingPose before = pose(t - h), now = pose(t), after = pose(t + h);
+  // Central differences with h = 1e-4 T: truncation (ωh)²/6 ≈ 7e-8, and rounding in the α rate
+  // (|p| ε / h²) far below that; smaller steps make α̇ noisy.
+  const double h = 1e-4 * model.period_s;
+  // Five poses: velocities at t and t ± h by central differences, for α and its rate.
+  const WingPose poses[5] = {pose(t - 2 * h), pose(t - h), pose(t), pose(t + h), pose(t + 2 * h)};
   const double c_rot = RotationalCoefficientSaneDickinson2002(wing.feathering_axis_chords);
   const Eigen::Vector3d body_velocity(motion.u_m_s, 0, motion.w_m_s);
   auto rigid_velocity = [&](const Eigen::Vector3d& p) {
@@ -81,8 +84,13 @@ WingLoads WingLoadsAt(const MothModel& model, const PoseFunction& pose, double t
     const double r = (i + 0.5) * dr;
     const double c = wing.mean_chord_m * wing.planform.ChordOverMean(r / wing.length_m);
     if (c <= 0) continue;
-    const StripGeometry g0 = Strip(wing, before, r, side), g1 = Strip(wing, now, r, side), g2 = Strip(wing, after, r, side);
-    const Eigen::Vector3d v = (g2.point - g0.point) / (2 * h) + rigid_velocity(g1.point);
+    StripGeometry g[5];
+    for (int k = 0; k < 5; ++k) g[k] = Strip(wing, poses[k], r, side);
+    auto velocity = [&](int k) {  // k = 1, 2, 3
+      return Eigen::Vector3d((g[k + 1].point - g[k - 1].point) / (2 * h) + rigid_velocity(g[k].point));
+    };
+    const StripGeometry& g1 = g[2];
+    const Eigen::Vector3d v = velocity(2);
     const Incidence in = incidence(g1, v);
     Eigen::Vector3d force_axis = Eigen::Vector3d::Zero();  // acting on the feathering axis
     if (in.valid) {
@@ -95,25 +103,31 @@ WingLoads WingLoadsAt(const MothModel& model, const PoseFunction& pose, double t
                        DragCoefficientDickinson1999(alpha_deg) * drag_direction);
       }
       if (options.rotational) {
-        const Incidence in0 = incidence(g0, (g1.point - g0.point) / h + rigid_velocity(g0.point));
-        const Incidence in2 = incidence(g2, (g2.point - g1.point) / h + rigid_velocity(g2.point));
-        if (in0.valid && in2.valid) {
-          const double alpha_rate = (in2.alpha - in0.alpha) / (2 * h);
-          // The plate normal on the lift side.
-          Eigen::Vector3d normal = g1.span.cross(g1.chord);
-          if (normal.dot(in.lift_direction) < 0) normal = -normal;
-          force_axis += c_rot * rho * alpha_rate * speed * c * c * dr * normal;
-        }
+        // Sane & Dickinson's ω is the plate's rotation about its span axis; the circulation it
+        // sheds, Γ = C_rot ω c², gives the Kutta–Joukowski force ρ Γ (ω̂ × v⊥): magnitude
+        // C_rot ρ ω U c², raising lift when the leading edge pitches up into the motion, and
+        // continuous through stroke reversal (no side to choose).
+        const Eigen::Vector3d chord_rate = (g[3].chord - g[1].chord) / (2 * h);
+        const Eigen::Vector3d spin = g1.chord.cross(chord_rate).dot(g1.span) * g1.span;  // ω along the span
+        force_axis += c_rot * rho * c * c * dr * spin.cross(in.v_perp);
       }
     }
     Eigen::Vector3d force_mid = Eigen::Vector3d::Zero();  // acting on the mid-chord
     const double to_mid = (0.5 - wing.feathering_axis_chords) * c;
-    const Eigen::Vector3d mid0 = g0.point - to_mid * g0.chord, mid1 = g1.point - to_mid * g1.chord,
-                          mid2 = g2.point - to_mid * g2.chord;
+    const Eigen::Vector3d mid1 = g1.point - to_mid * g1.chord;
     if (options.added_mass) {
-      const Eigen::Vector3d acceleration = (mid2 - 2 * mid1 + mid0) / (h * h);
-      const Eigen::Vector3d normal = g1.span.cross(g1.chord).normalized();
-      force_mid = -rho * kPi / 4 * c * c * dr * acceleration.dot(normal) * normal;
+      // a_n is the rate of change of the plate's normal velocity (Sane & Dickinson's φ̈ and α̈
+      // terms), not the normal part of the acceleration: a plate revolving steadily at fixed α
+      // has centripetal acceleration but no added-mass force.
+      auto normal_velocity = [&](int k) {
+        const Eigen::Vector3d mid_before = g[k - 1].point - to_mid * g[k - 1].chord;
+        const Eigen::Vector3d mid_after = g[k + 1].point - to_mid * g[k + 1].chord;
+        const Eigen::Vector3d mid = g[k].point - to_mid * g[k].chord;
+        const Eigen::Vector3d v_mid = (mid_after - mid_before) / (2 * h) + rigid_velocity(mid);
+        return v_mid.dot(g[k].span.cross(g[k].chord).normalized());
+      };
+      const double normal_acceleration = (normal_velocity(3) - normal_velocity(1)) / (2 * h);
+      force_mid = -rho * kPi / 4 * c * c * dr * normal_acceleration * g1.span.cross(g1.chord).normalized();
     }
     loads.force_N += force_axis + force_mid;
     loads.moment_Nm += g1.point.cross(force_axis) + mid1.cross(force_mid);

@@ -9,14 +9,16 @@
 //
 //   translational  dF = ½ ρ U² c dr (C_L(α) l̂ + C_D(α) d̂)        Dickinson, Lehmann & Sane 1999:
 //                  C_L = 0.225 + 1.58 sin(2.13α − 7.20),  C_D = 1.92 − 1.55 cos(2.04α − 9.82), α in degrees
-//   rotational     dF = C_rot ρ (dα/dt) U c² dr n̂_l               Sane & Dickinson 2002: C_rot = π(0.75 − x̂₀)
-//   added mass     dF = −ρ (π/4) c² dr a_n n̂                       a_n: normal acceleration of the mid-chord
+//   rotational     dF = C_rot ρ c² dr (ω × v_⊥)                   Sane & Dickinson 2002: C_rot = π(0.75 − x̂₀),
+//                  ω the plate's angular velocity about its span (|dF| = C_rot ρ ω U c² dr,
+//                  perpendicular to the flow: the Kutta–Joukowski force of the rotational circulation)
+//   added mass     dF = −ρ (π/4) c² dr a_n n̂                       a_n = d(v_mid · n̂)/dt at the mid-chord
 //
 // with d̂ opposing v_⊥, l̂ perpendicular to it on the side the chord is pitched to, n̂_l the
 // plate normal on the lift side and n̂ the plate normal. Translational and rotational forces act
 // on the feathering axis (x̂₀ chords behind the leading edge; the quarter chord by default), the
 // added-mass force at the mid-chord. Rates and accelerations of the prescribed kinematics are
-// taken by central differences in time (h = 1e-6 T; errors ~1e-8 relative). A steady pitch rate
+// taken by central differences in time (h = 1e-4 T; errors ~1e-7 relative). A steady pitch rate
 // q enters the velocities only: the orientation is frozen over the cycle, as in the study's
 // derivative procedure.
 #pragma once

@@ -19,7 +19,7 @@
 namespace hoverlab {
 
 struct TrimOptions {
-  int cycle_samples = 128;
+  int cycle_samples = 512;  // see derivatives.h on the convergence of cycle means
   int max_iterations = 50;
   double tolerance = 1e-6;  // largest scaled residual (|F_X|/mg, |F_Z − mg|/mg, |M|/(mgL)) counted as trimmed
   QuasiSteadyOptions aero;

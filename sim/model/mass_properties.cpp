@@ -1,5 +1,7 @@
 #include "sim/model/mass_properties.h"
 
+#include "sim/model/body_shape.h"
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
@@ -19,21 +21,29 @@ MassProperties ComputeMassProperties(const MothModel& model) {
   MassProperties mp;
   const double pi = std::numbers::pi;
 
-  // Body: ellipsoids at one density.
+  // Body: the envelope solid (body_shape.h) at one density, integrated in elliptic slices. A
+  // slice of semi-axes (b, c) at (x, z_c) has area πbc, and ∫z² dA = πbc³/4 about its centre.
   mp.body_mass_kg = model.body_mass_kg();
-  double volume = 0;
-  for (const auto& s : model.body_segments) volume += 4.0 / 3.0 * pi * s.semi_axes_m.prod();
+  const auto [tail, nose] = BodyExtent(model);
+  const int slices = 4000;  // midpoint rule: relative error ~ (1/slices)² away from the tips
+  const double dx = (nose - tail) / slices;
+  double volume = 0, first_x = 0, first_z = 0, second_x = 0, second_z = 0;
+  for (int i = 0; i < slices; ++i) {
+    const double x = tail + (i + 0.5) * dx;
+    const auto section = BodySectionAt(model, x);
+    if (!section) continue;
+    const double dv = pi * section->half_width_m * section->half_height_m * dx;
+    volume += dv;
+    first_x += x * dv;
+    first_z += section->center_z_m * dv;
+    second_x += x * x * dv;
+    second_z += (section->center_z_m * section->center_z_m + section->half_height_m * section->half_height_m / 4) * dv;
+  }
   mp.body_density_kg_m3 = mp.body_mass_kg / volume;
-  for (const auto& s : model.body_segments) {
-    const double m = mp.body_density_kg_m3 * 4.0 / 3.0 * pi * s.semi_axes_m.prod();
-    mp.body_com_in_body_m += m * s.center_in_body_m;
-  }
-  mp.body_com_in_body_m /= mp.body_mass_kg;
-  for (const auto& s : model.body_segments) {
-    const double m = mp.body_density_kg_m3 * 4.0 / 3.0 * pi * s.semi_axes_m.prod();
-    const double a = s.semi_axes_m.x(), c = s.semi_axes_m.z();
-    mp.body_pitch_inertia_kg_m2 += m * (a * a + c * c) / 5 + m * (s.center_in_body_m - mp.body_com_in_body_m).squaredNorm();
-  }
+  mp.body_com_in_body_m = Eigen::Vector2d(first_x, first_z) / volume;
+  const double var_x = second_x / volume - std::pow(mp.body_com_in_body_m.x(), 2);
+  const double var_z = second_z / volume - std::pow(mp.body_com_in_body_m.y(), 2);
+  mp.body_pitch_inertia_kg_m2 = mp.body_mass_kg * (var_x + var_z);
 
   // Wings: midpoint quadrature over span × chord × phase.
   const WingDescription& w = model.wing;

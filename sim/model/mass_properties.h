@@ -1,9 +1,8 @@
 // Mass properties of the moth model, as the reduced flight model of MODEL.md needs them:
 //
 // - body B: mass m_b, centre of mass d_b from the hinge in the body frame (x_b, z_b), pitch
-//   inertia I_b about its own centre of mass. The body is the model's ellipsoid segments at one
-//   uniform density, ρ_b = m_b / Σ V_i (an ellipsoid of semi-axes a, b, c along x_b, y_b, z_b has
-//   V = 4πabc/3 and pitch inertia m(a² + c²)/5 about its centre);
+//   inertia I_b about its own centre of mass. The body is the envelope of the model's ellipsoid
+//   segments (body_shape.h) at one uniform density ρ_b = m_b / V;
 // - wing pair W, averaged over the wingbeat: mass m_w, cycle-mean centre of mass d_w from the
 //   hinge in the stroke-plane frame (x_s, z_s), pitch inertia I_w about d_w, averaged over the
 //   cycle. Each wing is a thin plate of uniform areal density σ = m_wing / (L c̄) over the

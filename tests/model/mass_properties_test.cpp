@@ -26,7 +26,9 @@ MothModel OneSphere() {
 TEST(MassPropertiesTest, SphereBodyClosedForm) {
   const MassProperties mp = ComputeMassProperties(OneSphere());
   EXPECT_NEAR(mp.body_com_in_body_m.x(), -0.01, 1e-15);
-  EXPECT_NEAR(mp.body_pitch_inertia_kg_m2, 2.0 / 5.0 * 1e-3 * 0.005 * 0.005, 1e-18);
+  // Sliced numerically: the midpoint rule misses a little at the poles; 1e-5 relative.
+  EXPECT_NEAR(mp.body_pitch_inertia_kg_m2 / (2.0 / 5.0 * 1e-3 * 0.005 * 0.005), 1.0, 1e-5);
+  EXPECT_NEAR(mp.body_density_kg_m3, 1e-3 / (4.0 / 3.0 * std::numbers::pi * 1.25e-7), 1e-3 * mp.body_density_kg_m3);
 }
 
 TEST(MassPropertiesTest, StillRectangularWingsClosedForm) {
