@@ -66,6 +66,19 @@ std::string JsonObject::String(const std::string& key, const std::string& fallba
   return Has(key) ? String(key) : fallback;
 }
 
+std::string JsonObject::StringOrIndex(const std::string& key) const {
+  const auto& v = Get(key);
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_number_integer()) return std::to_string(v.get<long>());
+  Fail(key, "expected a name or a 1-based index");
+}
+
+std::vector<std::string> JsonObject::Keys() const {
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : value_.items()) keys.push_back(key);
+  return keys;
+}
+
 std::vector<double> JsonObject::Numbers(const std::string& key) const {
   const auto& v = Get(key);
   if (!v.is_array()) Fail(key, "expected an array of numbers");

@@ -25,6 +25,9 @@ class JsonObject {
   int Integer(const std::string& key, int fallback) const;
   std::string String(const std::string& key) const;
   std::string String(const std::string& key, const std::string& fallback) const;
+  // A string, or a whole number given as its decimal text (a point named by its 1-based index).
+  std::string StringOrIndex(const std::string& key) const;
+  std::vector<std::string> Keys() const;  // in file order
   std::vector<double> Numbers(const std::string& key) const;  // an array of numbers, may be empty
   Eigen::Vector2d Vector2(const std::string& key) const;
   Eigen::Vector3d Vector3(const std::string& key) const;

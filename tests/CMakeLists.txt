@@ -47,7 +47,8 @@ foreach(target model_test flight_test)
 endforeach()
 
 # The command line, run as a user runs it: exit codes, messages, outputs (and no partial outputs).
-hoverlab_test_binary(app_test LABEL unit SOURCES app/cli_test.cpp app/kinematics_cli_test.cpp LIBS hoverlab_calib)
+hoverlab_test_binary(app_test LABEL unit SOURCES app/cli_test.cpp app/kinematics_cli_test.cpp app/model_cli_test.cpp
+                     LIBS hoverlab_calib hoverlab_flight)
 target_compile_definitions(app_test PRIVATE HOVERLAB_EXE="$<TARGET_FILE:hoverlab>"
                                             HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 add_dependencies(app_test hoverlab)

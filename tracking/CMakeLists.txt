@@ -11,5 +11,5 @@ add_library(hoverlab_tracking
   kinematics.cpp
   kinematics_files.cpp
   trial.cpp)
-target_link_libraries(hoverlab_tracking PUBLIC hoverlab_calib PkgConfig::GSL PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(hoverlab_tracking PUBLIC hoverlab_calib PkgConfig::GSL)
 hoverlab_target_defaults(hoverlab_tracking)
