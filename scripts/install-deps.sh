@@ -13,6 +13,10 @@ packages=(
   libbenchmark-dev     # benchmarks in tests/bench
   libgsl-dev           # splines and filters (kinematics)
   libmgl-dev           # MathGL 8: figures (PNG/SVG line plots, heat maps)
+  libosmesa6-dev       # off-screen OpenGL for the renderer (Mesa's software rasteriser)
+  # OpenCV 4.6, only the modules we use (images and video with FFmpeg); libopencv-dev would pull
+  # in 590 MB of modules we do not need.
+  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
 )
 
 missing=()

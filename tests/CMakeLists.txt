@@ -31,7 +31,10 @@ hoverlab_test_binary(tracking_test LABEL unit
           tracking/kinematics_test.cpp tracking/kinematics_files_test.cpp tracking/trial_test.cpp
   LIBS hoverlab_tracking)
 
-hoverlab_test_binary(render_test LABEL unit SOURCES render/line_plot_test.cpp LIBS hoverlab_render)
+hoverlab_test_binary(render_test LABEL unit
+  SOURCES render/line_plot_test.cpp render/gl_camera_test.cpp render/moth_scene_test.cpp render/osmesa_renderer_test.cpp
+  LIBS hoverlab_render)
+target_compile_definitions(render_test PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 # hoverlab_model and hoverlab_flight; the flight sources are split by capability so the aerodynamics
 # (issue 4) and the reduced dynamics (issue 5) can grow side by side.

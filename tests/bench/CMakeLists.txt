@@ -2,3 +2,8 @@ find_package(benchmark REQUIRED)
 add_executable(reconstruct_bench reconstruct_bench.cpp)
 target_link_libraries(reconstruct_bench PRIVATE hoverlab_test_support benchmark::benchmark)
 hoverlab_target_defaults(reconstruct_bench)
+
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE hoverlab_render hoverlab_test_support benchmark::benchmark)
+target_compile_definitions(render_bench PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+hoverlab_target_defaults(render_bench)
