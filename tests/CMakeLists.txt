@@ -33,6 +33,7 @@ hoverlab_test_binary(tracking_test LABEL unit
 
 hoverlab_test_binary(render_test LABEL unit
   SOURCES render/line_plot_test.cpp render/gl_camera_test.cpp render/moth_scene_test.cpp render/osmesa_renderer_test.cpp
+          render/synthetic_trial_test.cpp
   LIBS hoverlab_render)
 target_compile_definitions(render_test PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
