@@ -29,7 +29,15 @@ hoverlab_test_binary(tracking_test LABEL unit
   SOURCES tracking/gap_filling_test.cpp tracking/smoothing_test.cpp tracking/half_strokes_test.cpp
           tracking/lab_frame_test.cpp tracking/stroke_plane_test.cpp tracking/wing_angles_test.cpp
           tracking/kinematics_test.cpp tracking/kinematics_files_test.cpp tracking/trial_test.cpp
-  LIBS hoverlab_tracking)
+          tracking/point_tracker_test.cpp tracking/cine_video_source_test.cpp
+  LIBS hoverlab_tracking hoverlab_render)
+target_compile_definitions(tracking_test PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+# The .cine reader's tests read real camera files from ../shared/data (skipped when absent) and
+# their reference TIFFs through OpenCV's imgcodecs.
+include(${PROJECT_SOURCE_DIR}/cmake/opencv_subset.cmake)
+target_compile_definitions(tracking_test PRIVATE HOVERLAB_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+target_include_directories(tracking_test SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})
+target_link_libraries(tracking_test PRIVATE ${OPENCV_SUBSET_LIBRARIES})
 
 hoverlab_test_binary(render_test LABEL unit
   SOURCES render/line_plot_test.cpp render/gl_camera_test.cpp render/moth_scene_test.cpp render/osmesa_renderer_test.cpp

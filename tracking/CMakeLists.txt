@@ -1,5 +1,6 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+include(${PROJECT_SOURCE_DIR}/cmake/opencv_subset.cmake)
 
 add_library(hoverlab_tracking
   gap_filling.cpp
@@ -10,6 +11,10 @@ add_library(hoverlab_tracking
   wing_angles.cpp
   kinematics.cpp
   kinematics_files.cpp
-  trial.cpp)
-target_link_libraries(hoverlab_tracking PUBLIC hoverlab_calib PkgConfig::GSL)
+  trial.cpp
+  video_source.cpp
+  cine_video_source.cpp
+  point_tracker.cpp)
+target_link_libraries(hoverlab_tracking PUBLIC hoverlab_calib PkgConfig::GSL PRIVATE ${OPENCV_SUBSET_LIBRARIES})
+target_include_directories(hoverlab_tracking SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})
 hoverlab_target_defaults(hoverlab_tracking)

@@ -136,7 +136,10 @@ void WriteSyntheticTrial(const MothModel& model, const SyntheticTrialTruth& trut
   xyz.point_names = digitized.point_names;
   xyz.Resize(options.frames);
   std::ostringstream angles;
-  angles << "time_s,frame,body_pitch_deg,stroke_plane_deg,hinge_x_m,hinge_z_m\n";
+  // body_pitch_deg is the model's θ_b (its x_b axis); points_body_pitch_deg the angle of the
+  // digitized abdomen-tip → head-centre vector, which is what kinematics measures (they differ by
+  // a constant, the points not lying on x_b).
+  angles << "time_s,frame,body_pitch_deg,points_body_pitch_deg,stroke_plane_deg,hinge_x_m,hinge_z_m\n";
   std::vector<std::unique_ptr<GreyVideoWriter>> videos;
   for (int c = 0; c < num_cameras; ++c) {
     videos.push_back(std::make_unique<GreyVideoWriter>((temp / ("videos/cam" + std::to_string(c + 1) + ".mp4")).string(),
@@ -155,8 +158,9 @@ void WriteSyntheticTrial(const MothModel& model, const SyntheticTrialTruth& trut
         digitized.at(f, k, c) = cameras[c].Project(p[k]) + Eigen::Vector2d(du, dv);
       }
     }
-    WriteCsvRow(angles, {t, f + 1.0, pose.body_pitch_rad * deg, pose.stroke_plane_rad * deg, pose.hinge_in_lab.x(),
-                         pose.hinge_in_lab.z()});
+    const Eigen::Vector3d axis = points.head - points.abdomen_tip;
+    WriteCsvRow(angles, {t, f + 1.0, pose.body_pitch_rad * deg, std::asin(axis.z() / axis.norm()) * deg,
+                         pose.stroke_plane_rad * deg, pose.hinge_in_lab.x(), pose.hinge_in_lab.z()});
     for (int c = 0; c < num_cameras; ++c) {
       const GlCamera gl = GlCameraFromDlt(cameras[c], W, H, pose.hinge_in_lab);
       std::vector<GreyImage> exposures;

@@ -10,7 +10,8 @@
 //   videos/camN.mp4                 one video per camera (grey, 8 bit)
 //   points/xypts.csv                head, abdomen tip, wingtips digitized (truth + σ), DLTdv8 header
 //   truth/xyzpts.csv                the true 3D points
-//   truth/angles.csv                the true body pitch and stroke-plane angle per frame
+//   truth/angles.csv                the true body pitch (θ_b, and as the digitized points give
+//                                   it) and stroke-plane angle per frame
 //
 // Everything is deterministic for a seed. The folder is written under a temporary name and
 // renamed at the end, so an interrupted run leaves no half trial.
