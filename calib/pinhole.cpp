@@ -1,6 +1,7 @@
 #include "calib/pinhole.h"
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "core/input_error.h"
@@ -50,6 +51,21 @@ PinholeCamera PinholeFromDlt(const DltCamera& dlt) {
   pinhole.aspect_ratio = U(1, 1) / U(0, 0);
   pinhole.skew_px = U(0, 1);
   pinhole.principal_point_px = Eigen::Vector2d(U(0, 2), U(1, 2));
+  return pinhole;
+}
+
+PinholeCamera AimPinhole(const Eigen::Vector3d& center, const Eigen::Vector3d& target, const Eigen::Vector3d& up_hint,
+                         double f_px, const Eigen::Vector2d& principal_point_px) {
+  const Eigen::Vector3d z = (target - center).normalized();
+  const Eigen::Vector3d x = z.cross(up_hint).normalized();  // image right
+  const Eigen::Vector3d y = z.cross(x);                     // image down
+  PinholeCamera pinhole;
+  pinhole.center_in_lab = center;
+  pinhole.cam_from_lab.row(0) = x.transpose();
+  pinhole.cam_from_lab.row(1) = y.transpose();
+  pinhole.cam_from_lab.row(2) = z.transpose();
+  pinhole.principal_distance_px = f_px;
+  pinhole.principal_point_px = principal_point_px;
   return pinhole;
 }
 

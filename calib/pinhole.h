@@ -39,4 +39,8 @@ PinholeCamera PinholeFromDlt(const DltCamera& dlt);
 // Asserts that the lab origin is not on the camera's principal plane (a DLT cannot express it).
 DltCamera DltFromPinhole(const PinholeCamera& pinhole);
 
+// A camera at CENTER looking at TARGET, its image "up" (−v) as close to UP_HINT as it can be.
+PinholeCamera AimPinhole(const Eigen::Vector3d& center, const Eigen::Vector3d& target, const Eigen::Vector3d& up_hint,
+                         double f_px, const Eigen::Vector2d& principal_point_px);
+
 }  // namespace hoverlab

@@ -6,21 +6,6 @@
 
 namespace hoverlab {
 
-PinholeCamera AimCamera(const Eigen::Vector3d& center, const Eigen::Vector3d& target, const Eigen::Vector3d& up_hint,
-                        double f_px, const Eigen::Vector2d& principal_point_px) {
-  const Eigen::Vector3d z = (target - center).normalized();
-  const Eigen::Vector3d x = z.cross(up_hint).normalized();  // image right
-  const Eigen::Vector3d y = z.cross(x);                     // image down
-  PinholeCamera pinhole;
-  pinhole.center_in_lab = center;
-  pinhole.cam_from_lab.row(0) = x.transpose();
-  pinhole.cam_from_lab.row(1) = y.transpose();
-  pinhole.cam_from_lab.row(2) = z.transpose();
-  pinhole.principal_distance_px = f_px;
-  pinhole.principal_point_px = principal_point_px;
-  return pinhole;
-}
-
 std::vector<PinholeCamera> SixCameraRig(const CameraRigSpec& spec) {
   const double f = spec.width_px * spec.distance_m / spec.field_of_view_m;
   const Eigen::Vector2d principal_point(0.5 * (spec.width_px + 1), 0.5 * (spec.height_px + 1));
@@ -36,7 +21,7 @@ std::vector<PinholeCamera> SixCameraRig(const CameraRigSpec& spec) {
   for (const View& view : views) {
     for (double sign : {-1.0, 1.0}) {
       const Eigen::Vector3d direction = Eigen::AngleAxisd(sign * half, view.swing_axis) * view.direction;
-      cameras.push_back(AimCamera(spec.aim_in_lab + spec.distance_m * direction, spec.aim_in_lab, view.up, f, principal_point));
+      cameras.push_back(AimPinhole(spec.aim_in_lab + spec.distance_m * direction, spec.aim_in_lab, view.up, f, principal_point));
     }
   }
   return cameras;

@@ -18,11 +18,6 @@ struct CameraRigSpec {
   Eigen::Vector3d aim_in_lab = Eigen::Vector3d::Zero();
 };
 
-// A pinhole camera at CENTER looking at TARGET whose image v axis points along −UP_HINT (as far
-// as it can): "up" in the image is UP_HINT.
-PinholeCamera AimCamera(const Eigen::Vector3d& center, const Eigen::Vector3d& target, const Eigen::Vector3d& up_hint,
-                        double f_px, const Eigen::Vector2d& principal_point_px);
-
 std::vector<PinholeCamera> SixCameraRig(const CameraRigSpec& spec);
 
 // The calibration frame: a 4 × 4 × 3 grid of markers, 30 mm apart, centred on CENTER.

@@ -8,17 +8,7 @@ namespace hoverlab::testing {
 
 PinholeCamera LookAt(const Eigen::Vector3d& center, const Eigen::Vector3d& target, double f_px,
                      const Eigen::Vector2d& principal_point_px) {
-  const Eigen::Vector3d z = (target - center).normalized();
-  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
-  const Eigen::Vector3d y = z.cross(x);
-  PinholeCamera pinhole;
-  pinhole.center_in_lab = center;
-  pinhole.cam_from_lab.row(0) = x.transpose();
-  pinhole.cam_from_lab.row(1) = y.transpose();
-  pinhole.cam_from_lab.row(2) = z.transpose();
-  pinhole.principal_distance_px = f_px;
-  pinhole.principal_point_px = principal_point_px;
-  return pinhole;
+  return AimPinhole(center, target, Eigen::Vector3d::UnitZ(), f_px, principal_point_px);
 }
 
 SyntheticRig MakeRig(int num_cameras, unsigned seed) {
