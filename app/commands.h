@@ -18,5 +18,9 @@ Runner AddTrimCommand(CLI::App& app);
 Runner AddDerivativesCommand(CLI::App& app);
 Runner AddFigureCommand(CLI::App& app);
 Runner AddMeshCommand(CLI::App& app);
+Runner AddSimulateCommand(CLI::App& app);
+Runner AddSweepCommand(CLI::App& app);
+Runner AddSynthCommand(CLI::App& app);
+Runner AddTrackCommand(CLI::App& app);
 
 }  // namespace hoverlab::app

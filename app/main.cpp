@@ -34,6 +34,14 @@ int main(int argc, char** argv) {
       hoverlab::app::AddFigureCommand);
   add("kinematics", "body pitch, half-strokes and stroke-plane angle from 3D tracks (xyzpts)",
       hoverlab::app::AddKinematicsCommand);
+  add("simulate", "one run of the reduced flight model from a scenario: time series, summary, Figs. 10-12",
+      hoverlab::app::AddSimulateCommand);
+  add("track", "follow the four points through a trial's videos from a few seeded frames (xypts out)",
+      hoverlab::app::AddTrackCommand);
+  add("synth", "a synthetic six-camera trial with known truth from a reduced-model simulation",
+      hoverlab::app::AddSynthCommand);
+  add("sweep", "stability map over controller gains or latencies (Figs. 9, 13), checked against characteristic roots",
+      hoverlab::app::AddSweepCommand);
 
   try {
     app.parse(argc, argv);

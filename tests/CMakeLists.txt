@@ -40,7 +40,7 @@ target_include_directories(tracking_test SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})
 target_link_libraries(tracking_test PRIVATE ${OPENCV_SUBSET_LIBRARIES})
 
 hoverlab_test_binary(render_test LABEL unit
-  SOURCES render/line_plot_test.cpp render/gl_camera_test.cpp render/moth_scene_test.cpp render/osmesa_renderer_test.cpp
+  SOURCES render/line_plot_test.cpp render/heat_map_test.cpp render/gl_camera_test.cpp render/moth_scene_test.cpp render/osmesa_renderer_test.cpp
           render/synthetic_trial_test.cpp
   LIBS hoverlab_render)
 target_compile_definitions(render_test PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
@@ -52,7 +52,11 @@ hoverlab_test_binary(model_test LABEL unit
   LIBS hoverlab_model)
 set(FLIGHT_AERO_TESTS flight/aero_derivatives_test.cpp flight/quasi_steady_test.cpp flight/trim_test.cpp
                       flight/derivatives_test.cpp)
-set(FLIGHT_DYNAMICS_TESTS)
+set(FLIGHT_DYNAMICS_TESTS flight/reduced_model_test.cpp flight/two_body_dynamics_test.cpp
+                          flight/controller_test.cpp flight/delay_buffer_test.cpp flight/closed_loop_test.cpp
+                          flight/stability_measure_test.cpp flight/flight_run_test.cpp flight/linearisation_test.cpp
+                          flight/delay_roots_test.cpp flight/scenario_test.cpp flight/sweep_test.cpp
+                          flight/map_agreement_test.cpp)
 hoverlab_test_binary(flight_test LABEL unit SOURCES ${FLIGHT_AERO_TESTS} ${FLIGHT_DYNAMICS_TESTS} LIBS hoverlab_flight)
 foreach(target model_test flight_test)
   target_compile_definitions(${target} PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
@@ -60,6 +64,7 @@ endforeach()
 
 # The command line, run as a user runs it: exit codes, messages, outputs (and no partial outputs).
 hoverlab_test_binary(app_test LABEL unit SOURCES app/cli_test.cpp app/kinematics_cli_test.cpp app/model_cli_test.cpp
+                     app/flight_cli_test.cpp app/track_cli_test.cpp
                      LIBS hoverlab_calib hoverlab_flight)
 target_compile_definitions(app_test PRIVATE HOVERLAB_EXE="$<TARGET_FILE:hoverlab>"
                                             HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -9,6 +9,7 @@ include(${PROJECT_SOURCE_DIR}/cmake/opencv_subset.cmake)
 
 add_library(hoverlab_render
   line_plot.cpp
+  heat_map.cpp
   moth_scene.cpp
   gl_camera.cpp
   grey_image.cpp

@@ -7,3 +7,9 @@ add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE hoverlab_render hoverlab_test_support benchmark::benchmark)
 target_compile_definitions(render_bench PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 hoverlab_target_defaults(render_bench)
+
+add_executable(sweep_bench sweep_bench.cpp)
+target_link_libraries(sweep_bench PRIVATE hoverlab_flight benchmark::benchmark)
+target_compile_definitions(sweep_bench PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+hoverlab_target_defaults(sweep_bench)
+

@@ -1,0 +1,99 @@
+// hoverlab track: follow the digitized points through a trial's videos, all cameras at once,
+// from a few seeded frames; the output is an xypts file that DLTdv opens.
+#include <cstdio>
+#include <filesystem>
+
+#include "app/commands.h"
+#include "app/progress_bar.h"
+#include "calib/dltdv_files.h"
+#include "core/atomic_output.h"
+#include "core/input_error.h"
+#include "tracking/point_tracker.h"
+#include "tracking/trial.h"
+
+namespace hoverlab::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TrackArgs {
+  std::string trial_dir, seeds_path, out_path;
+  TrackerOptions options;
+};
+
+// videos/camN.* (any extension OpenCV or the .cine reader takes), or frames/camN/ folders.
+std::string FindVideo(const fs::path& trial, int camera) {
+  const std::string stem = "cam" + std::to_string(camera);
+  for (const char* folder : {"videos", "frames"}) {
+    const fs::path dir = trial / folder;
+    if (!fs::is_directory(dir)) continue;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      if (entry.path().stem() == stem) return entry.path().string();
+    }
+  }
+  throw InputError::In(trial.string(), "no video for camera " + std::to_string(camera) + " (expected videos/" + stem +
+                                           ".mp4, .avi, .cine, ... or frames/" + stem + "/)");
+}
+
+int RunTrack(const TrackArgs& args) {
+  const fs::path trial_dir(args.trial_dir);
+  const TrialConfig trial = ReadTrialConfig((trial_dir / "trial.json").string());
+  const std::vector<DltCamera> cameras = ReadDltCoefficients((trial_dir / "calibration/coefs.csv").string());
+  const PointTracks2d seeds = ReadXypts(args.seeds_path);
+  if (seeds.num_cameras != static_cast<int>(cameras.size())) {
+    throw InputError::In(args.seeds_path, "has " + std::to_string(seeds.num_cameras) + " cameras; the trial's "
+                                              "calibration has " + std::to_string(cameras.size()));
+  }
+  std::vector<std::unique_ptr<VideoSource>> owned;
+  std::vector<VideoSource*> videos;
+  for (int c = 1; c <= seeds.num_cameras; ++c) {
+    owned.push_back(OpenVideo(FindVideo(trial_dir, c)));
+    videos.push_back(owned.back().get());
+    if (owned.back()->info().frame_count < seeds.num_frames) {
+      throw InputError::In(FindVideo(trial_dir, c), "has " + std::to_string(owned.back()->info().frame_count) +
+                                                        " frames; the seeds file has " + std::to_string(seeds.num_frames));
+    }
+  }
+  // Wingtips are found as silhouette extremes; the other points by template.
+  std::vector<PointKind> kinds;
+  for (const auto& name : seeds.point_names) {
+    bool wingtip = name.find("wingtip") != std::string::npos;
+    for (const char* role : {"wingtip_left", "wingtip_right"}) {
+      if (trial.points.count(role) && trial.points.at(role) == name) wingtip = true;
+    }
+    kinds.push_back(wingtip ? PointKind::kWingtip : PointKind::kBodyFeature);
+  }
+  ProgressBar bar("track " + std::to_string(seeds.num_points()) + " points x " + std::to_string(seeds.num_cameras) +
+                  " cameras");
+  TrackerSummary summary;
+  const PointTracks2d tracked = TrackPoints(videos, cameras, seeds, kinds, args.options, &summary,
+                                            [&bar](int done, int total) { bar.Update(done, total); });
+  for (int p = 0; p < seeds.num_points(); ++p) {
+    std::printf("%-16s %s: reconstructed in %d of %d frames, %d camera candidates rejected by the DLT residual\n",
+                seeds.point_names[p].c_str(), kinds[p] == PointKind::kWingtip ? "wingtip " : "template", summary.reconstructed_frames[p],
+                summary.frames, summary.rejected_candidates[p]);
+  }
+  std::printf("%.1f frames per second per camera\n", summary.frames / bar.elapsed_s());
+  AtomicOutputGroup outputs;
+  WriteXypts(outputs.Open(args.out_path), tracked, XyptsDialect::kDltdv8);
+  outputs.Commit();
+  std::printf("wrote %s\n", args.out_path.c_str());
+  return 0;
+}
+
+}  // namespace
+
+Runner AddTrackCommand(CLI::App& app) {
+  auto args = std::make_shared<TrackArgs>();
+  app.add_option("--trial", args->trial_dir, "trial folder (trial.json, calibration/coefs.csv, videos/camN.*)")->required();
+  app.add_option("--seeds", args->seeds_path, "xypts file with the points digitized in a few frames (NaN elsewhere)")
+      ->required();
+  app.add_option("--out", args->out_path, "tracked xypts file to write (DLTdv8 header)")->required();
+  app.add_option("--search-px", args->options.search_half_px, "half size of the search window")->capture_default_str();
+  app.add_option("--max-residual-px", args->options.max_residual_px, "reject cameras above this DLT residual")
+      ->capture_default_str();
+  app.add_option("--min-correlation", args->options.min_correlation, "template match threshold")->capture_default_str();
+  return [args] { return RunTrack(*args); };
+}
+
+}  // namespace hoverlab::app
