@@ -24,6 +24,7 @@ add_subdirectory(calib)
 add_subdirectory(tracking)
 add_subdirectory(sim/model)
 add_subdirectory(sim/flight)
+add_subdirectory(sim/cfd)
 add_subdirectory(sim/render)
 add_subdirectory(app)
 

@@ -18,6 +18,7 @@ Runner AddTrimCommand(CLI::App& app);
 Runner AddDerivativesCommand(CLI::App& app);
 Runner AddFigureCommand(CLI::App& app);
 Runner AddMeshCommand(CLI::App& app);
+Runner AddCfdCommand(CLI::App& app);
 Runner AddSimulateCommand(CLI::App& app);
 Runner AddSweepCommand(CLI::App& app);
 Runner AddSynthCommand(CLI::App& app);

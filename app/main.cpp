@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
       hoverlab::app::AddMeshCommand);
   add("figure", "figures on their own (wingbeat: forces along the wingtip path, Fig. 6a)",
       hoverlab::app::AddFigureCommand);
+  add("cfd", "incompressible Navier-Stokes on a stretched Cartesian grid with immersed bodies (a case file)",
+      hoverlab::app::AddCfdCommand);
   add("kinematics", "body pitch, half-strokes and stroke-plane angle from 3D tracks (xyzpts)",
       hoverlab::app::AddKinematicsCommand);
   add("simulate", "one run of the reduced flight model from a scenario: time series, summary, Figs. 10-12",

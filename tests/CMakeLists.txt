@@ -62,8 +62,20 @@ foreach(target model_test flight_test)
   target_compile_definitions(${target} PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endforeach()
 
+# hoverlab_cfd: fast checks (unit) and the published-number reproductions (validation, minutes).
+hoverlab_test_binary(cfd_test LABEL unit
+  SOURCES cfd/grid_test.cpp cfd/multigrid_test.cpp cfd/taylor_green_test.cpp cfd/immersed_boundary_test.cpp
+          cfd/boundary_test.cpp cfd/case_file_test.cpp
+  LIBS hoverlab_cfd)
+hoverlab_test_binary(cfd_validation_test LABEL validation
+  SOURCES cfd/cavity_test.cpp
+  LIBS hoverlab_cfd)
+foreach(target cfd_test cfd_validation_test)
+  target_compile_definitions(${target} PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endforeach()
+
 # The command line, run as a user runs it: exit codes, messages, outputs (and no partial outputs).
-hoverlab_test_binary(app_test LABEL unit SOURCES app/cli_test.cpp app/kinematics_cli_test.cpp app/model_cli_test.cpp
+hoverlab_test_binary(app_test LABEL unit SOURCES app/cli_test.cpp app/kinematics_cli_test.cpp app/cfd_cli_test.cpp app/model_cli_test.cpp
                      app/flight_cli_test.cpp app/track_cli_test.cpp
                      LIBS hoverlab_calib hoverlab_flight)
 target_compile_definitions(app_test PRIVATE HOVERLAB_EXE="$<TARGET_FILE:hoverlab>"

@@ -13,3 +13,7 @@ target_link_libraries(sweep_bench PRIVATE hoverlab_flight benchmark::benchmark)
 target_compile_definitions(sweep_bench PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 hoverlab_target_defaults(sweep_bench)
 
+# hoverlab_cfd: time per step and per cell-step, its split, and memory per cell.
+add_executable(cfd_bench cfd_bench.cpp)
+target_link_libraries(cfd_bench PRIVATE hoverlab_cfd benchmark::benchmark)
+hoverlab_target_defaults(cfd_bench)

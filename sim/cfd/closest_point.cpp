@@ -1,0 +1,44 @@
+#include "sim/cfd/closest_point.h"
+
+#include <limits>
+
+namespace hoverlab::cfd {
+
+Eigen::Vector3d ClosestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                       const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+  const double denom = 1 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+Eigen::Vector3d ClosestPointOnSurfaces(const Eigen::Vector3d& p, const std::vector<TriangleMesh>& bodies) {
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d closest = p;
+  for (const TriangleMesh& m : bodies)
+    for (const Eigen::Vector3i& t : m.triangles) {
+      const Eigen::Vector3d &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
+      const Eigen::Vector3d lo = a.cwiseMin(b).cwiseMin(c), hi = a.cwiseMax(b).cwiseMax(c);
+      const Eigen::Vector3d gap = (lo - p).cwiseMax(p - hi).cwiseMax(0.0);
+      if (gap.squaredNorm() >= best) continue;
+      const Eigen::Vector3d q = ClosestPointOnTriangle(p, a, b, c);
+      const double d = (q - p).squaredNorm();
+      if (d < best) best = d, closest = q;
+    }
+  return closest;
+}
+
+}  // namespace hoverlab::cfd

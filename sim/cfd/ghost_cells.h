@@ -1,0 +1,48 @@
+// Stationary immersed bodies by the sharp-interface ghost-cell method (Mittal et al. 2008,
+// J Comput Phys 227:4825, §2.2). For each velocity component, the grid points of that component
+// are tagged fluid or solid by ray parity against the closed body surfaces (inside_test.h); a
+// solid point with a fluid neighbour along any axis is a ghost point. Each ghost point GP gets its
+// closest surface point BI (the body intercept) and the image point IP = GP + 2(BI − GP) in the
+// fluid. The ghost value makes the linear profile through GP and IP meet the boundary value at BI:
+//   u_GP = 2 u_BI − u_IP,   u_IP trilinear in the eight points of that component around IP,
+// where a neighbour that is itself a ghost takes its current ghost value (the small system is
+// solved by fixed-point sweeps; weights on ghosts are below one) and a neighbour deeper in the
+// solid takes the body velocity. Points deeper in the solid are set to the body velocity (zero).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "sim/cfd/array3.h"
+#include "sim/cfd/grid.h"
+#include "sim/model/mesh.h"
+
+namespace hoverlab::cfd {
+
+class GhostCells {
+ public:
+  GhostCells(const Grid& grid, const std::vector<TriangleMesh>& bodies);
+
+  // Sets the ghost and solid velocities of every component (bodies at rest).
+  void ImposeVelocity(Array3 vel[3]) const;
+  // Solid flag of cell centres (component 3) or of the faces of velocity component c, indexed
+  // like the Array3 of that location.
+  const std::vector<std::uint8_t>& solid(int c) const { return location_[c].solid; }
+  long ghost_count(int c) const { return static_cast<long>(location_[c].ghosts.size()); }
+  long solid_count(int c) const;
+
+ private:
+  struct Ghost {
+    std::ptrdiff_t index = 0;  // of the ghost point in its Array3
+    std::ptrdiff_t nodes[8] = {};
+    double weights[8] = {};    // trilinear weights at the image point; a deep-solid node has weight 0
+  };
+  struct Location {
+    std::vector<std::uint8_t> solid;  // 1 inside a body
+    std::vector<std::ptrdiff_t> deep;  // solid points that are not ghosts
+    std::vector<Ghost> ghosts;
+  };
+  Location location_[4];
+};
+
+}  // namespace hoverlab::cfd

@@ -1,0 +1,117 @@
+#include "sim/cfd/grid.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "core/input_error.h"
+
+namespace hoverlab::cfd {
+namespace {
+
+// Widths h r^k, k = 1..m, filling LENGTH; returns r ≥ 1 (bisection: the sum grows with r).
+double GrowthRatio(double h, double length, int m) {
+  if (m * h >= length) return 1.0;
+  double lo = 1.0, hi = 2.0;
+  auto total = [&](double r) { return h * r * (std::pow(r, m) - 1) / (r - 1); };
+  while (total(hi) < length) hi *= 2;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (total(mid) < length ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// Widths of M cells growing away from the fine band, starting from H, scaled to fill LENGTH.
+std::vector<double> GrowingWidths(double h, double length, int m) {
+  std::vector<double> widths(m);
+  const double r = GrowthRatio(h, length, m);
+  double sum = 0;
+  for (int k = 0; k < m; ++k) sum += widths[k] = h * std::pow(r, k + 1);
+  for (double& w : widths) w *= length / sum;  // exact fill when m h ≥ length (then r = 1)
+  return widths;
+}
+
+}  // namespace
+
+Axis::Axis(const AxisSpec& spec, const std::string& name) : n_(spec.cells), periodic_(spec.periodic) {
+  if (spec.cells < 1) throw InputError(name + ".cells: expected at least 1 cell");
+  if (!(spec.max_m > spec.min_m)) throw InputError(name + ": max_m must exceed min_m");
+  const double length = spec.max_m - spec.min_m;
+  face_.resize(n_ + 1);
+  const Stretching& s = spec.stretching;
+  switch (s.type) {
+    case Stretching::Type::kUniform:
+      for (int i = 0; i <= n_; ++i) face_[i] = spec.min_m + length * i / n_;
+      break;
+    case Stretching::Type::kTanh:
+      if (!(s.beta > 0)) throw InputError(name + ".stretching.beta: expected a positive number");
+      for (int i = 0; i <= n_; ++i) {
+        const double t = static_cast<double>(i) / n_;
+        face_[i] = spec.min_m + length * 0.5 * (1 + std::tanh(s.beta * (2 * t - 1)) / std::tanh(s.beta));
+      }
+      break;
+    case Stretching::Type::kFocused: {
+      if (!(s.fine_min_m >= spec.min_m && s.fine_max_m <= spec.max_m && s.fine_max_m > s.fine_min_m))
+        throw InputError(name + ".stretching: the fine band must lie inside [min_m, max_m]");
+      if (s.fine_cells < 1 || s.fine_cells > n_)
+        throw InputError(name + ".stretching.fine_cells: expected 1.." + std::to_string(n_));
+      const double h = (s.fine_max_m - s.fine_min_m) / s.fine_cells;
+      const double left = s.fine_min_m - spec.min_m, right = spec.max_m - s.fine_max_m;
+      const int rest = n_ - s.fine_cells;
+      int m_left = left + right > 0 ? static_cast<int>(std::lround(rest * left / (left + right))) : 0;
+      if (left > 0 && m_left == 0 && rest > 0) m_left = 1;
+      int m_right = rest - m_left;
+      if ((left > 0 && m_left == 0) || (right > 0 && m_right == 0))
+        throw InputError(name + ".stretching: no cells left outside the fine band");
+      std::vector<double> w;
+      const auto wl = GrowingWidths(h, left, m_left), wr = GrowingWidths(h, right, m_right);
+      w.insert(w.end(), wl.rbegin(), wl.rend());
+      for (int k = 0; k < s.fine_cells; ++k) w.push_back(h);
+      w.insert(w.end(), wr.begin(), wr.end());
+      face_[0] = spec.min_m;
+      for (int i = 0; i < n_; ++i) face_[i + 1] = face_[i] + w[i];
+      face_[n_] = spec.max_m;
+      break;
+    }
+  }
+  Finish();
+}
+
+Axis::Axis(std::vector<double> faces, bool periodic)
+    : n_(static_cast<int>(faces.size()) - 1), periodic_(periodic), face_(std::move(faces)) {
+  assert(n_ >= 1);
+  Finish();
+}
+
+void Axis::Finish() {
+  width_.resize(n_ + 2);
+  for (int i = 0; i < n_; ++i) width_[i + 1] = face_[i + 1] - face_[i];
+  // Ghosts: the far cell on a periodic axis, a mirror of the first cell on a bounded one.
+  width_[0] = periodic_ ? width_[n_] : width_[1];
+  width_[n_ + 1] = periodic_ ? width_[1] : width_[n_];
+  center_.resize(n_ + 2);
+  for (int i = 0; i < n_; ++i) center_[i + 1] = 0.5 * (face_[i] + face_[i + 1]);
+  center_[0] = face_[0] - 0.5 * width_[0];
+  center_[n_ + 1] = face_[n_] + 0.5 * width_[n_ + 1];
+  gap_.resize(n_ + 1);
+  face_weight_.resize(n_ + 1);
+  for (int i = 0; i <= n_; ++i) {
+    gap_[i] = 0.5 * (width(i - 1) + width(i));
+    face_weight_[i] = 0.5 * width(i - 1) / gap_[i];
+  }
+}
+
+double Axis::min_width() const { return *std::min_element(width_.begin() + 1, width_.end() - 1); }
+
+double Axis::max_growth_ratio() const {
+  double r = 1;
+  for (int i = 1; i < n_; ++i) r = std::max({r, width(i) / width(i - 1), width(i - 1) / width(i)});
+  return r;
+}
+
+double Grid::min_width() const {
+  return std::min({axis[0].min_width(), axis[1].min_width(), axis[2].min_width()});
+}
+
+}  // namespace hoverlab::cfd

@@ -1,0 +1,31 @@
+// The points of one staggered location as a tensor grid: the faces of velocity component c
+// (c = 0, 1, 2; face positions along c, centres across) or the cell centres (c = 3). Trilinear
+// interpolation among them, for image points (ghost_cells.cpp) and surface probes (surface_forces.cpp).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <vector>
+
+#include "sim/cfd/array3.h"
+#include "sim/cfd/grid.h"
+
+namespace hoverlab::cfd {
+
+struct LocationGrid {
+  LocationGrid(const Grid& grid, int c);
+  std::vector<double> coord[3];  // increasing; the Array3 of this location has coord[d].size() points along d
+  int n(int d) const { return static_cast<int>(coord[d].size()); }
+  Eigen::Vector3d Point(int i, int j, int k) const { return {coord[0][i], coord[1][j], coord[2][k]}; }
+};
+
+struct Stencil {
+  int node[8][3];     // (i, j, k) of the eight corners
+  double weight[8];   // trilinear weights, summing to one
+};
+
+// The eight points around X (clamped into the grid, so a point outside takes the nearest face).
+Stencil TrilinearStencil(const LocationGrid& g, const Eigen::Vector3d& x);
+double Interpolate(const Stencil& s, const Array3& a);
+
+}  // namespace hoverlab::cfd

@@ -1,0 +1,132 @@
+// hoverlab cfd as a user runs it: outputs, a restart that reproduces the uninterrupted run bit for
+// bit, a diverging run that stops cleanly with its last checkpoint, and bad input refused.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/csv.h"
+#include "tests/app/run_hoverlab.h"
+#include "tests/support/temp_dir.h"
+
+namespace hoverlab {
+namespace {
+
+using testing::TempDir;
+
+// A 32 × 32 cavity; NU and DT chosen by the test, checkpoints every CHECKPOINT_EVERY steps.
+std::string CavityCase(double nu, double dt, int steps, int checkpoint_every, const std::string& extra = "") {
+  std::ostringstream s;
+  s << R"({"name": "small cavity", "grid": {"x": {"min_m": 0, "max_m": 1, "cells": 32},
+           "y": {"min_m": 0, "max_m": 1, "cells": 32}, "z": {"min_m": 0, "max_m": 0.03125, "cells": 1}},
+         "fluid": {"kinematic_viscosity_m2_s": )"
+    << nu << R"(}, "time": {"dt_s": )" << dt << R"(, "steps": )" << steps << R"(},
+         "boundaries": {"x_min": {"type": "wall"}, "x_max": {"type": "wall"}, "y_min": {"type": "wall"},
+           "y_max": {"type": "wall", "velocity_m_s": [1, 0, 0]}, "z_min": {"type": "periodic"}, "z_max": {"type": "periodic"}},
+         "output": {"progress_every": 10, "checkpoint_every": )"
+    << checkpoint_every << "}" << extra << "}\n";
+  return s.str();
+}
+
+std::string ReadBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The step stored in a checkpoint: after the format line and three int32 cell counts.
+long CheckpointStep(const std::string& path) {
+  const std::string bytes = ReadBytes(path);
+  const std::size_t at = bytes.find('\n') + 1 + 3 * sizeof(std::int32_t);
+  std::int64_t step = -1;
+  if (bytes.size() >= at + sizeof step) std::memcpy(&step, bytes.data() + at, sizeof step);
+  return static_cast<long>(step);
+}
+
+TEST(CfdCliTest, RestartedRunIsBitwiseIdenticalToTheUninterruptedOne) {
+  TempDir dir;
+  const std::string c = dir.Write("cavity.json", CavityCase(0.01, 0.002, 40, 10));
+  const auto full = testing::RunHoverlab("cfd --case " + c + " --out " + dir.File("full"));
+  ASSERT_EQ(full.status, 0) << full.output;
+  EXPECT_NE(full.output.find("step 40 t 0.08 s CFL"), std::string::npos) << full.output;
+  const auto first = testing::RunHoverlab("cfd --case " + c + " --out " + dir.File("first") + " --steps 20");
+  ASSERT_EQ(first.status, 0) << first.output;
+  const auto second = testing::RunHoverlab("cfd --case " + c + " --out " + dir.File("second") + " --restart " +
+                                           dir.File("first/checkpoint.bin"));
+  ASSERT_EQ(second.status, 0) << second.output;
+  const std::string a = ReadBytes(dir.File("full/checkpoint.bin")), b = ReadBytes(dir.File("second/checkpoint.bin"));
+  ASSERT_GT(a.size(), 100000u);
+  EXPECT_TRUE(a == b) << "restarted state differs from the uninterrupted one";
+  EXPECT_EQ(CheckpointStep(dir.File("second/checkpoint.bin")), 40);
+  // The diagnostics after the restart are those of steps 21..40 of the full run, digit for digit.
+  const CsvTable f = ReadCsv(dir.File("full/forces.csv")), s = ReadCsv(dir.File("second/forces.csv"));
+  ASSERT_EQ(f.rows.size(), 40u);
+  ASSERT_EQ(s.rows.size(), 20u);
+  for (std::size_t r = 0; r < 20; ++r)
+    for (std::size_t col = 0; col < f.columns(); ++col) EXPECT_EQ(s.rows[r][col], f.rows[r + 20][col]) << r << " " << col;
+  EXPECT_EQ(f.header[0], "t_s");
+  EXPECT_EQ(f.header[1], "Fx_N");
+  EXPECT_EQ(f.header[6], "Mz_Nm");
+}
+
+TEST(CfdCliTest, WritesALegacyVtkRectilinearGridOfTheRightSize) {
+  TempDir dir;
+  const std::string c = dir.Write("cavity.json", CavityCase(0.01, 0.002, 5, 0));
+  const auto run = testing::RunHoverlab("cfd --case " + c + " --out " + dir.File("out"));
+  ASSERT_EQ(run.status, 0) << run.output;
+  const std::string vtk = ReadBytes(dir.File("out/fields_000005.vtk"));
+  EXPECT_EQ(vtk.rfind("# vtk DataFile Version 3.0\n", 0), 0u);
+  EXPECT_NE(vtk.find("DATASET RECTILINEAR_GRID\nDIMENSIONS 33 33 2\n"), std::string::npos);
+  EXPECT_NE(vtk.find("CELL_DATA 1024\nVECTORS velocity_m_s float\n"), std::string::npos);
+  // Coordinates 33 + 33 + 2 floats, velocity 3 × 1024, pressure 1024: 4-byte floats.
+  std::size_t header = 0;
+  for (const char* line : {"# vtk DataFile Version 3.0\n", "hoverlab cfd small cavity\n", "BINARY\n",
+                           "DATASET RECTILINEAR_GRID\n", "DIMENSIONS 33 33 2\n", "X_COORDINATES 33 float\n", "\n",
+                           "Y_COORDINATES 33 float\n", "\n", "Z_COORDINATES 2 float\n", "\n", "CELL_DATA 1024\n",
+                           "VECTORS velocity_m_s float\n", "\n", "SCALARS pressure_Pa float 1\n",
+                           "LOOKUP_TABLE default\n", "\n"})
+    header += std::strlen(line);
+  EXPECT_EQ(vtk.size(), header + 4 * (33 + 33 + 2 + 3 * 1024 + 1024));
+  EXPECT_TRUE(std::filesystem::exists(dir.File("out/case.json")));
+  EXPECT_TRUE(std::filesystem::exists(dir.File("out/summary.json")));
+}
+
+TEST(CfdCliTest, ADivergingRunStopsKeepsItsLastCheckpointAndSaysWhy) {
+  TempDir dir;
+  // Inviscid vortices and a step 10× the convective limit: explicit advection blows up in a few steps.
+  const std::string c = dir.Write("bad.json", CavityCase(0.0, 0.3, 200, 1,
+                                                         R"(, "initial": {"type": "taylor_green", "velocity_m_s": 1,
+                                                              "wavenumber_1_m": 6.283185307179586})"));
+  const auto run = testing::RunHoverlab("cfd --case " + c + " --out " + dir.File("out"));
+  EXPECT_EQ(run.status, 3) << run.output;
+  EXPECT_NE(run.output.find("is no longer finite"), std::string::npos) << run.output;
+  const std::string summary = testing::ReadText(dir.File("out/summary.json"));
+  EXPECT_NE(summary.find("\"outcome\": \"diverged\""), std::string::npos) << summary;
+  // The checkpoint is the last finite step, one before the one that failed.
+  const long kept = CheckpointStep(dir.File("out/checkpoint.bin"));
+  const CsvTable rows = ReadCsv(dir.File("out/forces.csv"));
+  EXPECT_GT(kept, 0);
+  EXPECT_EQ(kept, static_cast<long>(rows.rows.size()));
+  EXPECT_LT(kept, 200);
+  for (const auto& entry : std::filesystem::directory_iterator(dir.File("out")))
+    EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos) << entry.path();
+}
+
+TEST(CfdCliTest, BadInputExitsWith2NamingTheKey) {
+  TempDir dir;
+  const std::string c = dir.Write("typo.json", CavityCase(0.01, 0.002, 5, 0, R"(, "poisson": {"tolerence": 1e-9})"));
+  const auto run = testing::RunHoverlab("cfd --case " + c + " --out " + dir.File("out"));
+  EXPECT_EQ(run.status, 2) << run.output;
+  EXPECT_NE(run.output.find("poisson.tolerence"), std::string::npos) << run.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.File("out")));
+  // A time step beyond the explicit-diffusion limit is bad input too, named by its key.
+  const std::string d = dir.Write("dt.json", CavityCase(0.5, 0.01, 5, 0));
+  const auto run2 = testing::RunHoverlab("cfd --case " + d + " --out " + dir.File("out"));
+  EXPECT_EQ(run2.status, 2) << run2.output;
+  EXPECT_NE(run2.output.find("time.dt_s"), std::string::npos) << run2.output;
+}
+
+}  // namespace
+}  // namespace hoverlab

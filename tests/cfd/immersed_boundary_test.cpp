@@ -1,0 +1,98 @@
+// Ray-parity tagging, closest points and ghost-cell reconstruction of the immersed boundary.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "sim/cfd/body_meshes.h"
+#include "sim/cfd/closest_point.h"
+#include "sim/cfd/ghost_cells.h"
+#include "sim/cfd/location_grid.h"
+#include "sim/cfd/ray_parity.h"
+#include "sim/model/mesh.h"
+
+namespace hoverlab::cfd {
+namespace {
+
+Grid Box(int n) {
+  Grid g;
+  for (int d = 0; d < 3; ++d) g.axis[d] = Axis(AxisSpec{-1, 1, n, false, {}}, "axis");
+  return g;
+}
+
+TEST(ImmersedBoundaryTest, IcosphereIsClosedOutwardAndOfTheSphereVolume) {
+  const TriangleMesh m = Icosphere(Eigen::Vector3d(0.1, 0, 0), 0.5, 4);
+  EXPECT_EQ(m.triangles.size(), 5120u);
+  EXPECT_TRUE(IsClosedAndOriented(m));
+  // Inscribed polyhedron: 0.2 % below 4/3 π r³ at this subdivision; positive means outward normals.
+  EXPECT_NEAR(ComputeSolidProperties(m).volume_m3 / (4.0 / 3 * std::numbers::pi * 0.125), 1.0, 0.004);
+}
+
+// Cell volume summed over cells tagged inside approaches the solid's volume as O(h) (staircase);
+// at 48³ over [−1, 1]³ (r/h = 12) it is within 2 %.
+TEST(ImmersedBoundaryTest, RayParityTagsTheSphereVolume) {
+  const Grid g = Box(48);
+  const TriangleMesh m = Icosphere(Eigen::Vector3d(0.03, -0.02, 0.01), 0.5, 4);
+  const std::vector<std::uint8_t> inside = TagInside(LocationGrid(g, 3), {m});
+  double volume = 0;
+  const double cell = std::pow(2.0 / 48, 3);
+  for (std::uint8_t f : inside) volume += f * cell;
+  EXPECT_NEAR(volume / ComputeSolidProperties(m).volume_m3, 1.0, 0.02);
+  // Every tagged centre is inside the sphere's radius, to the polyhedron's sag.
+  const Array3 shape(48, 48, 48);
+  for (int k = 0; k < 48; ++k)
+    for (int j = 0; j < 48; ++j)
+      for (int i = 0; i < 48; ++i) {
+        const Eigen::Vector3d x(g.axis[0].center(i) - 0.03, g.axis[1].center(j) + 0.02, g.axis[2].center(k) - 0.01);
+        if (std::abs(x.norm() - 0.5) < 0.002) continue;  // too close to the surface to judge
+        EXPECT_EQ(inside[shape.index(i, j, k)] == 1, x.norm() < 0.5) << i << " " << j << " " << k;
+      }
+}
+
+TEST(ImmersedBoundaryTest, ClosestPointCoversFaceEdgeAndVertexRegions) {
+  const Eigen::Vector3d a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+  EXPECT_TRUE(ClosestPointOnTriangle({0.2, 0.2, 1}, a, b, c).isApprox(Eigen::Vector3d(0.2, 0.2, 0)));
+  EXPECT_TRUE(ClosestPointOnTriangle({-1, -1, 0.5}, a, b, c).isApprox(a));
+  EXPECT_TRUE(ClosestPointOnTriangle({0.5, -2, 0}, a, b, c).isApprox(Eigen::Vector3d(0.5, 0, 0)));
+  EXPECT_TRUE(ClosestPointOnTriangle({1, 1, 0}, a, b, c).isApprox(Eigen::Vector3d(0.5, 0.5, 0)));
+}
+
+// A closed box, counter-clockwise seen from outside.
+TriangleMesh Box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  TriangleMesh m;
+  for (int k = 0; k < 8; ++k)
+    m.vertices.emplace_back(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(), k & 4 ? hi.z() : lo.z());
+  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return m;
+}
+
+// Beside a plane wall the ghost-cell reconstruction is exact for a linear profile: with the
+// wall at x = 0.3 and v = S (x − 0.3) in the fluid, every ghost takes S (x_GP − 0.3) (the image
+// point's trilinear stencil holds only fluid points and other ghosts), to rounding.
+TEST(ImmersedBoundaryTest, GhostValuesExtendALinearWallProfileExactly) {
+  const Grid g = Box(32);
+  const TriangleMesh wall = Box(Eigen::Vector3d(-2, -2, -2), Eigen::Vector3d(0.3, 2, 2));
+  ASSERT_TRUE(IsClosedAndOriented(wall));
+  ASSERT_GT(ComputeSolidProperties(wall).volume_m3, 0);
+  const GhostCells ghosts(g, {wall});
+  EXPECT_EQ(ghosts.ghost_count(1), 32 * 33);  // one layer of v-points behind the wall
+  const double shear = 2.0;
+  Array3 vel[3] = {Array3(33, 32, 32), Array3(32, 33, 32), Array3(32, 32, 33)};
+  const LocationGrid vg(g, 1);
+  for (int k = 0; k < 32; ++k)
+    for (int j = 0; j < 33; ++j)
+      for (int i = 0; i < 32; ++i) vel[1](i, j, k) = vg.coord[0][i] > 0.3 ? shear * (vg.coord[0][i] - 0.3) : 5.0;
+  ghosts.ImposeVelocity(vel);
+  for (int k = 0; k < 32; ++k)
+    for (int j = 0; j < 33; ++j)
+      for (int i = 0; i < 32; ++i) {
+        const double x = vg.coord[0][i];
+        if (x > 0.3) continue;
+        const bool ghost = x > 0.3 - 0.0625;
+        EXPECT_NEAR(vel[1](i, j, k), ghost ? shear * (x - 0.3) : 0.0, 1e-12) << i << " " << j << " " << k;
+      }
+}
+
+}  // namespace
+}  // namespace hoverlab::cfd
