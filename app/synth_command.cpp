@@ -84,6 +84,8 @@ Runner AddSynthCommand(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--blur", args->options.blur_subframes, "renders averaged per frame (motion blur); 1 = none")
       ->capture_default_str();
+  app.add_option("--trails", args->options.trail_frames, "draw wingtip trails over this many past frames (0: none)")
+      ->capture_default_str();
   app.add_flag("--matlab-digits", args->options.matlab_digits, "write DLT coefficients with 5 significant digits");
   return [args] { return RunSynth(*args); };
 }

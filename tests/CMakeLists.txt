@@ -41,7 +41,7 @@ target_link_libraries(tracking_test PRIVATE ${OPENCV_SUBSET_LIBRARIES})
 
 hoverlab_test_binary(render_test LABEL unit
   SOURCES render/line_plot_test.cpp render/heat_map_test.cpp render/gl_camera_test.cpp render/moth_scene_test.cpp render/osmesa_renderer_test.cpp
-          render/synthetic_trial_test.cpp
+          render/synthetic_trial_test.cpp render/isosurface_test.cpp
   LIBS hoverlab_render)
 target_compile_definitions(render_test PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 

@@ -16,7 +16,8 @@ add_library(hoverlab_render
   osmesa_renderer.cpp
   camera_rig.cpp
   video_writer.cpp
-  synthetic_trial.cpp)
+  synthetic_trial.cpp
+  isosurface.cpp)
 target_link_libraries(hoverlab_render PUBLIC hoverlab_core hoverlab_model hoverlab_calib
                                       PRIVATE ${MGL_LIBRARY} PkgConfig::OSMESA ${OPENCV_SUBSET_LIBRARIES})
 target_include_directories(hoverlab_render SYSTEM PRIVATE ${MGL_INCLUDE_DIR} ${OPENCV_INCLUDE_DIR})

@@ -68,6 +68,7 @@ void SyntheticTrialOptions::Check() const {
   if (sensor_noise_grey < 0 || digitizing_noise_px < 0) throw InputError("noise: expected values >= 0");
   if (blur_subframes < 1) throw InputError("blur_subframes: expected 1 or more");
   if (!(exposure_frames > 0 && exposure_frames <= 1)) throw InputError("exposure_frames: expected (0, 1]");
+  if (trail_frames < 0) throw InputError("trail_frames: expected 0 or more");
 }
 
 void WriteSyntheticTrial(const MothModel& model, const SyntheticTrialTruth& truth, const SyntheticTrialOptions& options,
@@ -146,10 +147,19 @@ void WriteSyntheticTrial(const MothModel& model, const SyntheticTrialTruth& trut
                                                        options.frame_rate_hz, W, H));
   }
   const double dt = 1.0 / options.frame_rate_hz, deg = 180 / std::numbers::pi;
+  std::vector<Eigen::Vector3d> trail_left, trail_right;
   for (int f = 0; f < options.frames; ++f) {
     const double t = f * dt;
     const MothPose pose = truth.pose(t);
     const MothPoints points = ComputeMothPoints(model, pose);
+    if (options.trail_frames > 0) {
+      trail_left.push_back(points.wingtip_left);
+      trail_right.push_back(points.wingtip_right);
+      if (static_cast<int>(trail_left.size()) > options.trail_frames) {
+        trail_left.erase(trail_left.begin());
+        trail_right.erase(trail_right.begin());
+      }
+    }
     const Eigen::Vector3d p[4] = {points.head, points.abdomen_tip, points.wingtip_left, points.wingtip_right};
     for (int k = 0; k < 4; ++k) {
       xyz.x_in_lab[xyz.index(f, k)] = p[k];
@@ -169,7 +179,9 @@ void WriteSyntheticTrial(const MothModel& model, const SyntheticTrialTruth& trut
         const double offset = options.blur_subframes == 1
                                   ? 0.0
                                   : options.exposure_frames * dt * ((s + 0.5) / options.blur_subframes - 0.5);
-        exposures.push_back(renderer.Render(BuildMothScene(model, meshes, truth.pose(t + offset)), gl));
+        Scene scene = BuildMothScene(model, meshes, truth.pose(t + offset));
+        if (options.trail_frames > 0) scene.polylines = {trail_left, trail_right};
+        exposures.push_back(renderer.Render(scene, gl));
       }
       GreyImage image = AverageImages(exposures);
       AddSensorNoise(&image, options.sensor_noise_grey, options.seed * 104729u + static_cast<unsigned>(f * num_cameras + c));

@@ -35,6 +35,7 @@ struct SyntheticTrialOptions {
   double exposure_frames = 0.5;      // shutter open for this fraction of a frame interval
   double digitizing_noise_px = 0.2;  // σ per coordinate of the digitized points
   bool matlab_digits = false;        // coefficients with 5 significant digits, as MATLAB exports
+  int trail_frames = 0;              // > 0: draw each wingtip's path over that many past frames
   unsigned seed = 1;
   std::string name = "synthetic";
   void Check() const;  // throws InputError

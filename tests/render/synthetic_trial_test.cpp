@@ -87,10 +87,46 @@ TEST(SyntheticTrialTest, DeterministicForASeedAndNeverOverwrites) {
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), {}), 3);  // no temporaries left
 }
 
+TEST(SyntheticTrialTest, TrailsAreDrawnIntoTheVideos) {
+  testing::TempDir dir;
+  SyntheticTrialOptions plain = Small(false), trails = Small(false);
+  trails.trail_frames = 5;
+  WriteSyntheticTrial(Model(), Hover(), plain, dir.File("plain"));
+  WriteSyntheticTrial(Model(), Hover(), trails, dir.File("trails"));
+  EXPECT_NE(testing::ReadText(dir.File("plain/videos/cam1.mp4")), testing::ReadText(dir.File("trails/videos/cam1.mp4")));
+  EXPECT_EQ(testing::ReadText(dir.File("plain/points/xypts.csv")), testing::ReadText(dir.File("trails/points/xypts.csv")));
+}
+
 TEST(SyntheticTrialTest, BadCamerasAreRefused) {
   DltCamera degenerate;
   degenerate.L = {1, 2, 3, 4, 2, 4, 6, 8, 0, 0, 0};
   EXPECT_THROW(GlCameraFromDlt(degenerate, 64, 64, Eigen::Vector3d::Zero()), InputError);
+}
+
+}  // namespace
+}  // namespace hoverlab
+
+namespace hoverlab {
+namespace {
+
+TEST(ShippedTrialTest, TruthProjectsThroughItsOwnDltToItsDigitizedPointsWithinHalfAPixel) {
+  const std::string trial = std::string(HOVERLAB_DATA_DIR) + "/trials/case1_synthetic";
+  const auto cameras = ReadDltCoefficients(trial + "/calibration/coefs.csv");
+  const PointTracks3d truth = ReadXyzpts(trial + "/truth/xyzpts.csv");
+  const PointTracks2d digitized = ReadXypts(trial + "/points/xypts.csv");
+  ASSERT_EQ(static_cast<int>(cameras.size()), digitized.num_cameras);
+  ASSERT_EQ(truth.num_frames, digitized.num_frames);
+  double sum = 0;
+  int n = 0;
+  for (int f = 0; f < truth.num_frames; ++f)
+    for (int p = 0; p < truth.num_points(); ++p)
+      for (int c = 0; c < digitized.num_cameras; ++c) {
+        sum += (cameras[c].Project(truth.x_in_lab[truth.index(f, p)]) - digitized.at(f, p, c)).squaredNorm();
+        ++n;
+      }
+  // The digitized points carry σ = 0.2 px per coordinate (PROVENANCE.md): RMS ≈ 0.28 px.
+  EXPECT_LT(std::sqrt(sum / n), 0.5);
+  EXPECT_GT(std::sqrt(sum / n), 0.1);  // and they are not the exact projections
 }
 
 }  // namespace
