@@ -39,13 +39,7 @@ TEST(HeatMapTest, WritesAPngOfTheRequestedSize) {
   map.marks = {{0.1, 1.0}};
   const std::string path = dir.File("m.png");
   WriteHeatMap(map, path);
-  std::ifstream in(path, std::ios::binary);
-  unsigned char header[24] = {};
-  in.read(reinterpret_cast<char*>(header), 24);
-  ASSERT_TRUE(in);
-  EXPECT_EQ(header[1], 'P');  // \x89PNG
-  const unsigned width = (header[16] << 24) | (header[17] << 16) | (header[18] << 8) | header[19];
-  const unsigned height = (header[20] << 24) | (header[21] << 16) | (header[22] << 8) | header[23];
+  const auto [width, height] = testing::PngSize(path);
   EXPECT_EQ(width, 640u);
   EXPECT_EQ(height, 480u);
 }

@@ -34,13 +34,7 @@ TEST(LinePlotTest, WritesAPngOfTheRequestedSize) {
   }
   const std::string path = dir.File("p.png");
   WriteLinePlot(plot, path);
-  std::ifstream in(path, std::ios::binary);
-  unsigned char header[24] = {};
-  in.read(reinterpret_cast<char*>(header), 24);
-  ASSERT_TRUE(in);
-  EXPECT_EQ(header[1], 'P');  // \x89PNG
-  const unsigned width = (header[16] << 24) | (header[17] << 16) | (header[18] << 8) | header[19];
-  const unsigned height = (header[20] << 24) | (header[21] << 16) | (header[22] << 8) | header[23];
+  const auto [width, height] = testing::PngSize(path);
   EXPECT_EQ(width, 640u);
   EXPECT_EQ(height, 360u);
   EXPECT_THROW(WriteLinePlot(plot, dir.File("p.jpg")), InputError);

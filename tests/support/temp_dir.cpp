@@ -31,4 +31,16 @@ std::string ReadText(const std::string& path) {
   return buffer.str();
 }
 
+std::pair<unsigned, unsigned> PngSize(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char header[24] = {};
+  in.read(reinterpret_cast<char*>(header), 24);
+  if (!in || header[1] != 'P' || header[2] != 'N' || header[3] != 'G') return {0, 0};
+  auto big_endian = [&](int at) {
+    return (static_cast<unsigned>(header[at]) << 24) | (static_cast<unsigned>(header[at + 1]) << 16) |
+           (static_cast<unsigned>(header[at + 2]) << 8) | header[at + 3];
+  };
+  return {big_endian(16), big_endian(20)};
+}
+
 }  // namespace hoverlab::testing

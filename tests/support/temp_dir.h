@@ -24,4 +24,7 @@ class TempDir {
 
 std::string ReadText(const std::string& path);
 
+// Width and height from a PNG file's header; {0, 0} when it is not a PNG.
+std::pair<unsigned, unsigned> PngSize(const std::string& path);
+
 }  // namespace hoverlab::testing
