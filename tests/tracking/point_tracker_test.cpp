@@ -66,9 +66,10 @@ const TrackedTrial& Trial() {
 }
 
 // The issue asks for 0.5 mm RMS on head and abdomen tip, 1 mm on wingtips, body pitch within 1°
-// and stroke plane within 2°. This tracker meets the head, wingtip (just) and stroke-plane bounds
-// on this footage but not yet the abdomen tip's (≈ 1.5 mm: its template slides along the smooth
-// end of the abdomen) nor body pitch's (≈ 1.1°, from the abdomen). The bounds below are the
+// and stroke plane within 2°. On this footage the tracker meets the head (0.36 mm) and stroke-plane
+// (≤ 0.11°) bounds, is just over on the wingtips (1.00 and 1.03 mm), and misses the abdomen tip
+// (1.46 mm: its template slides along the smooth end of the abdomen) and hence body pitch (1.14°).
+// The bounds below are the
 // issue's where met and the measured performance plus a margin where not, so a regression fails
 // either way; the gap is reported in the issue note.
 TEST(PointTrackerTest, BodyPointsWithinHalfAMillimetreRms) {
