@@ -56,7 +56,7 @@ set(FLIGHT_DYNAMICS_TESTS flight/reduced_model_test.cpp flight/two_body_dynamics
                           flight/controller_test.cpp flight/delay_buffer_test.cpp flight/closed_loop_test.cpp
                           flight/stability_measure_test.cpp flight/flight_run_test.cpp flight/linearisation_test.cpp
                           flight/delay_roots_test.cpp flight/scenario_test.cpp flight/sweep_test.cpp
-                          flight/map_agreement_test.cpp)
+                          flight/map_agreement_test.cpp flight/periodic_quasi_steady_test.cpp)
 hoverlab_test_binary(flight_test LABEL unit SOURCES ${FLIGHT_AERO_TESTS} ${FLIGHT_DYNAMICS_TESTS} LIBS hoverlab_flight)
 foreach(target model_test flight_test)
   target_compile_definitions(${target} PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

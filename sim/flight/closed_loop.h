@@ -77,7 +77,7 @@ class ClosedLoopFlight {
       hinge_torque = model_.trim_hinge_torque_Nm +
                      NeurosensoryTorque(gains_, delayed_rate, delayed_angle, model_.stroke_plane0_rad);
     }
-    return EvaluateFlightDynamics(model_, y, mode_, hinge_torque, PulseLoad(perturbation_, t));
+    return EvaluateFlightDynamics(model_, y, mode_, hinge_torque, PulseLoad(perturbation_, t), t);
   }
 
   const ReducedModel& model_;

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 
 #include "sim/flight/aero_derivatives.h"
 #include "sim/model/mass_properties.h"
@@ -35,6 +36,10 @@ struct ReducedModel {
   double trim_hinge_torque_Nm = 0.0;                                       // T_wb*
   Eigen::Matrix<double, 2, 3> D_F = Eigen::Matrix<double, 2, 3>::Zero();
   Eigen::Matrix<double, 1, 3> D_M = Eigen::Matrix<double, 1, 3>::Zero();
+  // The optional periodic mode (MODEL.md, "Quasi-steady, time-periodic"): the instantaneous
+  // blade-element loads (F_s,x, F_s,z, M_a about the hinge) at time t for hinge velocity (u, w) and
+  // pitch rate q, replacing the linearised ones; double precision only. Empty: linearised.
+  std::function<Eigen::Vector3d(double time_s, double u_m_s, double w_m_s, double q_rad_s)> periodic_aero;
 
   double total_mass_kg() const { return body_mass_kg + wing_mass_kg; }
   // m g L and m g L T: the scales of the normalised gains G_V* and G_C* (paper Eqs. 16–17).

@@ -1,5 +1,9 @@
 #include "sim/flight/scenario.h"
 
+#include <memory>
+
+#include "sim/flight/quasi_steady.h"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -115,10 +119,8 @@ Scenario LoadScenario(const std::string& path) {
   s.model_path = Resolve(path, root.String("model"));
   s.derivatives_path = Resolve(path, root.String("derivatives"));
   s.aerodynamics = root.String("aerodynamics", "linearised");
-  if (s.aerodynamics == "quasi-steady") {
-    root.Fail("aerodynamics", "the periodic quasi-steady mode is not available yet; use \"linearised\"");
-  } else if (s.aerodynamics != "linearised") {
-    root.Fail("aerodynamics", "expected \"linearised\", found \"" + s.aerodynamics + "\"");
+  if (s.aerodynamics != "linearised" && s.aerodynamics != "quasi-steady") {
+    root.Fail("aerodynamics", "expected \"linearised\" or \"quasi-steady\", found \"" + s.aerodynamics + "\"");
   }
   s.controller = ReadController(root.Object("controller"));
   if (root.Has("perturbation")) s.perturbation = ReadPerturbation(root.Object("perturbation"));
@@ -177,7 +179,16 @@ ReducedModel LoadScenarioModel(const Scenario& scenario, AeroDerivatives* deriva
   const MothModel moth = LoadMothModel(scenario.model_path);
   const AeroDerivatives d = ReadAeroDerivatives(scenario.derivatives_path);
   if (derivatives) *derivatives = d;
-  return MakeReducedModel(moth, ComputeMassProperties(moth), d);
+  ReducedModel model = MakeReducedModel(moth, ComputeMassProperties(moth), d);
+  if (scenario.aerodynamics == "quasi-steady") {
+    // The blade elements of sim/flight/quasi_steady.h at the current hinge velocity and pitch rate.
+    auto shared = std::make_shared<const MothModel>(moth);
+    model.periodic_aero = [shared](double t, double u, double w, double q) {
+      const WingLoads loads = PairLoadsAt(*shared, t, BodyMotion{u, w, q});
+      return Eigen::Vector3d(loads.force_N.x(), loads.force_N.z(), loads.pitch_moment_Nm());
+    };
+  }
+  return model;
 }
 
 }  // namespace hoverlab

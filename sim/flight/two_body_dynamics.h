@@ -23,6 +23,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <type_traits>
 #include <cmath>
 
 #include "sim/flight/reduced_model.h"
@@ -66,7 +67,8 @@ struct FlightDynamics {
 
 template <typename T>
 FlightDynamics<T> EvaluateFlightDynamics(const ReducedModel& p, const FlightState<T>& y, HingeMode mode,
-                                         const T& hinge_torque_Nm, const ExternalLoad<T>& load) {
+                                         const T& hinge_torque_Nm, const ExternalLoad<T>& load,
+                                         double time_s = 0.0) {
   using std::cos;
   using std::sin;
   const double m_b = p.body_mass_kg, m_w = p.wing_mass_kg, m = m_b + m_w, g = p.gravity_m_s2;
@@ -87,12 +89,20 @@ FlightDynamics<T> EvaluateFlightDynamics(const ReducedModel& p, const FlightStat
   // Linearised cycle-averaged aerodynamics (paper Eq. 18) in the stroke-plane frame.
   out.u_m_s = cw * vx + sw * vz;
   out.w_m_s = -sw * vx + cw * vz;
-  const T fs_x =
+  T fs_x =
       p.trim_force_in_stroke_plane_N.x() + p.D_F(0, 0) * out.u_m_s + p.D_F(0, 1) * out.w_m_s + p.D_F(0, 2) * ww;
-  const T fs_z =
+  T fs_z =
       p.trim_force_in_stroke_plane_N.y() + p.D_F(1, 0) * out.u_m_s + p.D_F(1, 1) * out.w_m_s + p.D_F(1, 2) * ww;
   out.aero_moment_Nm =
       p.trim_moment_Nm + p.D_M(0, 0) * out.u_m_s + p.D_M(0, 1) * out.w_m_s + p.D_M(0, 2) * ww + load.moment_Nm;
+  if constexpr (std::is_same_v<T, double>) {
+    if (p.periodic_aero) {
+      const Eigen::Vector3d loads = p.periodic_aero(time_s, out.u_m_s, out.w_m_s, ww);
+      fs_x = loads.x();
+      fs_z = loads.y();
+      out.aero_moment_Nm = loads.z() + load.moment_Nm;
+    }
+  }
   const T f_x = cw * fs_x - sw * fs_z + load.force_in_lab_N.x() + m_b * wb * wb * rb_x + m_w * ww * ww * rw_x;
   const T f_z = sw * fs_x + cw * fs_z + load.force_in_lab_N.y() - m * g + m_b * wb * wb * rb_z + m_w * ww * ww * rw_z;
 

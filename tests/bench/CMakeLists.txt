@@ -17,3 +17,8 @@ hoverlab_target_defaults(sweep_bench)
 add_executable(cfd_bench cfd_bench.cpp)
 target_link_libraries(cfd_bench PRIVATE hoverlab_cfd benchmark::benchmark)
 hoverlab_target_defaults(cfd_bench)
+
+add_executable(periodic_bench periodic_bench.cpp)
+target_link_libraries(periodic_bench PRIVATE hoverlab_flight benchmark::benchmark)
+target_compile_definitions(periodic_bench PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+hoverlab_target_defaults(periodic_bench)

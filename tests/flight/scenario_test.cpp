@@ -90,7 +90,7 @@ TEST(ScenarioTest, BadScenariosAreRefusedWithTheKeyPath) {
   expect(Refusal(Valid(R"({"type": "open_loop", "G_C_star": 0.2})")),
          "controller.G_C_star: only the neurosensory controller");
   expect(Refusal(Valid(R"({"type": "pid"})")), "controller.type: expected");
-  expect(Refusal(Valid(ok, R"(, "aerodynamics": "quasi-steady")")), "aerodynamics: the periodic quasi-steady mode");
+  expect(Refusal(Valid(ok, R"(, "aerodynamics": "cfd")")), "aerodynamics: expected \"linearised\" or \"quasi-steady\"");
   expect(Refusal(Valid(ok, R"(, "steps_per_wingbeat": 4)")), "steps_per_wingbeat");
   expect(Refusal(Valid(ok, "", R"({"initial_tilt_deg": 10, "tilt": 1})")), "perturbation.tilt: unknown key");
   expect(Refusal(Valid(ok, "", R"({"pulse": {"width_wingbeats": 0}})")),
