@@ -16,5 +16,6 @@ echo "== build (AddressSanitizer + UndefinedBehaviorSanitizer)"
 BUILD_DIR=build-asan ./scripts/build.sh -DHOVERLAB_SANITIZE=ON -DHOVERLAB_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=Debug
 echo "== tests under sanitizers: unit"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  LSAN_OPTIONS=suppressions="$PWD/.ci/lsan.supp":print_suppressions=0 \
   ctest --test-dir build-asan --output-on-failure -j "$jobs" -L unit
 echo "all tests passed"

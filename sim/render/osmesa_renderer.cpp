@@ -27,7 +27,9 @@ OsmesaRenderer::OsmesaRenderer(int width_px, int height_px)
 }
 
 OsmesaRenderer::~OsmesaRenderer() {
-  if (context_->gl) OSMesaDestroyContext(context_->gl);
+  if (!context_->gl) return;
+  OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);  // release the framebuffer first
+  OSMesaDestroyContext(context_->gl);
 }
 
 GreyImage OsmesaRenderer::Render(const Scene& scene, const GlCamera& camera, const RenderStyle& style) {
