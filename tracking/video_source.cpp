@@ -87,9 +87,9 @@ class OpenCvVideoSource : public VideoSource {
  private:
   void Reopen() {
     capture_.release();
-    if (!capture_.open(path_, cv::CAP_FFMPEG) && !capture_.open(path_)) {
-      throw InputError::In(path_, "cannot open as a video");
-    }
+    // FFmpeg only: OpenCV's other backends (GStreamer, camera drivers) probe devices and plugins
+    // for a file FFmpeg refused, which is slow and leaks inside those libraries.
+    if (!capture_.open(path_, cv::CAP_FFMPEG)) throw InputError::In(path_, "cannot open as a video (FFmpeg)");
     next_ = 0;
   }
   std::string path_;
