@@ -69,45 +69,48 @@ const TrackedTrial& Trial() {
 // and stroke plane within 2°. On this footage the tracker meets the head (0.36 mm) and stroke-plane
 // (≤ 0.11°) bounds, is just over on the wingtips (1.00 and 1.03 mm), and misses the abdomen tip
 // (1.46 mm: its template slides along the smooth end of the abdomen) and hence body pitch (1.14°).
-// The bounds below are the
-// issue's where met and the measured performance plus a margin where not, so a regression fails
+// The bounds below are the issue's where met and the measured performance plus a margin where not, so a regression fails
 // either way; the gap is reported in the issue note.
+// RMS 3D error of POINT over the frames KEEP accepts where it was reconstructed; N gets their count.
+template <typename Keep>
+double RmsError(const PointTracks3d& xyz, const PointTracks3d& truth, int point, Keep keep, int* n) {
+  double sum = 0;
+  *n = 0;
+  for (int f = 0; f < xyz.num_frames; ++f) {
+    const Eigen::Vector3d x = xyz.x_in_lab[xyz.index(f, point)];
+    if (!keep(f) || !x.allFinite()) continue;
+    sum += (x - truth.x_in_lab[truth.index(f, point)]).squaredNorm();
+    ++*n;
+  }
+  return std::sqrt(sum / *n);
+}
+
 TEST(PointTrackerTest, BodyPointsWithinHalfAMillimetreRms) {
   const TrackedTrial& t = Trial();
   const PointTracks3d xyz = Reconstruct(t.cameras, t.tracked);
   for (int p = 0; p < 2; ++p) {
-    double sum = 0;
     int n = 0;
-    for (int f = 0; f < xyz.num_frames; ++f) {
-      const Eigen::Vector3d x = xyz.x_in_lab[xyz.index(f, p)];
-      if (!x.allFinite()) continue;
-      sum += (x - t.truth.x_in_lab[t.truth.index(f, p)]).squaredNorm();
-      ++n;
-    }
+    const double rms = RmsError(xyz, t.truth, p, [](int) { return true; }, &n);
     EXPECT_GT(n, 150) << xyz.point_names[p];  // tracked nearly throughout
     const double bound = p == 0 ? 0.5e-3 : 2.0e-3;  // head: the issue's; abdomen tip: measured 1.46 mm
-    EXPECT_LT(std::sqrt(sum / n), bound) << xyz.point_names[p];
+    EXPECT_LT(rms, bound) << xyz.point_names[p];
   }
 }
 
 TEST(PointTrackerTest, WingtipsWithinAMillimetreRmsAwayFromReversals) {
   const TrackedTrial& t = Trial();
   const PointTracks3d xyz = Reconstruct(t.cameras, t.tracked);
+  // Reversals of φ = φ̄ − Φ cos(ωt) at t = kT/2; skip ±3 ms around them (the tip slows and the
+  // wing turns edge-on there, where blur and foreshortening hide the tip).
+  const auto away_from_reversals = [](int f) {
+    const double phase = std::fmod(f * 1e-3, Model().period_s / 2);
+    return phase >= 0.003 && phase <= Model().period_s / 2 - 0.003;
+  };
   for (int p = 2; p < 4; ++p) {
-    double sum = 0;
     int n = 0;
-    for (int f = 0; f < xyz.num_frames; ++f) {
-      // Reversals of φ = φ̄ − Φ cos(ωt) at t = kT/2; skip ±3 ms around them (the tip slows and
-      // the wing turns edge-on there, where blur and foreshortening hide the tip).
-      const double phase = std::fmod(f * 1e-3, Model().period_s / 2);
-      if (phase < 0.003 || phase > Model().period_s / 2 - 0.003) continue;
-      const Eigen::Vector3d x = xyz.x_in_lab[xyz.index(f, p)];
-      if (!x.allFinite()) continue;
-      sum += (x - t.truth.x_in_lab[t.truth.index(f, p)]).squaredNorm();
-      ++n;
-    }
+    const double rms = RmsError(xyz, t.truth, p, away_from_reversals, &n);
     EXPECT_GT(n, 90) << xyz.point_names[p];
-    EXPECT_LT(std::sqrt(sum / n), 1.1e-3) << xyz.point_names[p];  // the issue's 1 mm; measured 1.00–1.03 mm
+    EXPECT_LT(rms, 1.1e-3) << xyz.point_names[p];  // the issue's 1 mm; measured 1.00–1.03 mm
   }
 }
 
