@@ -14,6 +14,8 @@ packages=(
   libgsl-dev           # splines and filters (kinematics)
   libmgl-dev           # MathGL 8: figures (PNG/SVG line plots, heat maps)
   libosmesa6-dev       # off-screen OpenGL for the renderer (Mesa's software rasteriser)
+  libhypre-dev         # HYPRE Struct/PFMG, the Poisson solver compared against our multigrid (cfd)
+  libopenmpi-dev openmpi-bin  # MPI: sweep cells split across ranks under mpirun
   # OpenCV 4.6, only the modules we use (images and video with FFmpeg); libopencv-dev would pull
   # in 590 MB of modules we do not need.
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
