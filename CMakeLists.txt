@@ -26,6 +26,7 @@ add_subdirectory(sim/model)
 add_subdirectory(sim/flight)
 add_subdirectory(sim/cfd)
 add_subdirectory(sim/render)
+add_subdirectory(fitting)
 add_subdirectory(app)
 
 enable_testing()

@@ -23,5 +23,6 @@ Runner AddSimulateCommand(CLI::App& app);
 Runner AddSweepCommand(CLI::App& app);
 Runner AddSynthCommand(CLI::App& app);
 Runner AddTrackCommand(CLI::App& app);
+Runner AddFitCommand(CLI::App& app);
 
 }  // namespace hoverlab::app

@@ -2,6 +2,7 @@
 // fitted controllers and simulations. This file only dispatches; each subcommand lives in its
 // own file and the numerics live in the libraries.
 #include <CLI/CLI.hpp>
+#include <glog/logging.h>
 #include <cstdio>
 #include <exception>
 #include <vector>
@@ -42,9 +43,15 @@ int main(int argc, char** argv) {
       hoverlab::app::AddTrackCommand);
   add("synth", "a synthetic six-camera trial with known truth from a reduced-model simulation",
       hoverlab::app::AddSynthCommand);
+  add("fit", "controller gains, latencies and the perturbation estimated from a trial's kinematics (Ceres)",
+      hoverlab::app::AddFitCommand);
   add("sweep", "stability map over controller gains or latencies (Figs. 9, 13), checked against characteristic roots",
       hoverlab::app::AddSweepCommand);
 
+  // Ceres logs through glog; a command reports its own outcome (a fit's rank-deficient covariance
+  // is a warning in fit.json, not a line of glog on stderr).
+  google::InitGoogleLogging(argv[0]);
+  FLAGS_minloglevel = google::GLOG_FATAL;
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

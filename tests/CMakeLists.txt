@@ -74,6 +74,15 @@ foreach(target cfd_test cfd_validation_test)
   target_compile_definitions(${target} PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endforeach()
 
+# hoverlab_fitting: the controller fit (unit), and the coverage of its intervals over ten seeds
+# (validation: ten complete fits).
+hoverlab_test_binary(fitting_test LABEL unit SOURCES fitting/controller_fit_test.cpp LIBS hoverlab_fitting)
+hoverlab_test_binary(fitting_validation_test LABEL validation SOURCES fitting/controller_fit_coverage_test.cpp
+                     LIBS hoverlab_fitting)
+foreach(target fitting_test fitting_validation_test)
+  target_compile_definitions(${target} PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endforeach()
+
 # The command line, run as a user runs it: exit codes, messages, outputs (and no partial outputs).
 hoverlab_test_binary(app_test LABEL unit SOURCES app/cli_test.cpp app/kinematics_cli_test.cpp app/cfd_cli_test.cpp app/model_cli_test.cpp
                      app/flight_cli_test.cpp app/track_cli_test.cpp

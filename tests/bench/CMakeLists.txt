@@ -22,3 +22,9 @@ add_executable(periodic_bench periodic_bench.cpp)
 target_link_libraries(periodic_bench PRIVATE hoverlab_flight benchmark::benchmark)
 target_compile_definitions(periodic_bench PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 hoverlab_target_defaults(periodic_bench)
+
+# hoverlab_fitting: a complete controller fit with its multi-start (goal ≤ 5 s).
+add_executable(fit_bench fit_bench.cpp)
+target_link_libraries(fit_bench PRIVATE hoverlab_fitting benchmark::benchmark)
+target_compile_definitions(fit_bench PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+hoverlab_target_defaults(fit_bench)
