@@ -29,7 +29,8 @@ hoverlab_test_binary(tracking_test LABEL unit
   SOURCES tracking/gap_filling_test.cpp tracking/smoothing_test.cpp tracking/half_strokes_test.cpp
           tracking/lab_frame_test.cpp tracking/stroke_plane_test.cpp tracking/wing_angles_test.cpp
           tracking/kinematics_test.cpp tracking/kinematics_files_test.cpp tracking/trial_test.cpp
-          tracking/point_tracker_test.cpp tracking/cine_video_source_test.cpp tracking/video_source_test.cpp
+          tracking/point_tracker_test.cpp tracking/wingtip_finder_test.cpp tracking/cine_video_source_test.cpp
+          tracking/video_source_test.cpp
   LIBS hoverlab_tracking hoverlab_render)
 target_compile_definitions(tracking_test PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 # The .cine reader's tests read real camera files from ../shared/data (skipped when absent) and

@@ -32,10 +32,13 @@ TEST(TrackCliTest, TracksTheShippedTrial) {
     ++n;
   }
   EXPECT_GT(10 * n, 9 * static_cast<int>(xyz.x_in_lab.size()));
-  // All four points together on the shipped 200-px trial: measured 4.6 mm RMS, dominated by the
-  // abdomen tip and head losing lock in a few frames (point_tracker_test checks each point at
-  // 256 px against the bounds). A regression past 6 mm fails.
-  EXPECT_LT(std::sqrt(sum / n), 6e-3);
+  // All four points together on the shipped 200-px trial (0.7 mm per pixel): measured 0.79 mm RMS
+  // (head 0.44, abdomen tip 0.69, wingtips 0.94 and 0.97 mm); point_tracker_test checks each
+  // point at 256 px against the bounds. The abdomen tip is above their 0.5 mm here because
+  // this trial pitches the moth by 17° (44° → 27°) and its templates are the frame-0 views.
+  // 1.2 mm leaves room for codec and noise draws; the tracker before the template fixes measured
+  // 4.6 mm.
+  EXPECT_LT(std::sqrt(sum / n), 1.2e-3);
 }
 
 TEST(TrackCliTest, BadInputsExitWith2) {
@@ -48,8 +51,8 @@ TEST(TrackCliTest, BadInputsExitWith2) {
   EXPECT_EQ(cameras.status, 2);
   EXPECT_NE(cameras.output.find("has 1 cameras"), std::string::npos) << cameras.output;
   EXPECT_FALSE(std::filesystem::exists(dir.File("o.csv")));
-  const auto exists = RunHoverlab("synth --scenario " + std::string(HOVERLAB_DATA_DIR) + "/scenarios/case1.json --out " +
-                                  kTrial + " --frames 2");
+  const auto exists = RunHoverlab("synth --scenario " + std::string(HOVERLAB_DATA_DIR) +
+                                  "/scenarios/case1.json --out " + kTrial + " --frames 2");
   EXPECT_EQ(exists.status, 2);
   EXPECT_NE(exists.output.find("exists already"), std::string::npos) << exists.output;
 }

@@ -57,20 +57,24 @@ const TrackedTrial& Trial() {
       owned.push_back(OpenVideo(trial_dir + "/videos/cam" + std::to_string(c) + ".mp4"));
       videos.push_back(owned.back().get());
     }
-    t->tracked = TrackPoints(videos, t->cameras, seeds,
-                             {PointKind::kBodyFeature, PointKind::kBodyFeature, PointKind::kWingtip, PointKind::kWingtip},
-                             TrackerOptions{}, &t->summary);
+    t->tracked =
+        TrackPoints(videos, t->cameras, seeds,
+                    {PointKind::kBodyFeature, PointKind::kBodyFeature, PointKind::kWingtip, PointKind::kWingtip},
+                    TrackerOptions{}, &t->summary);
     return t;
   }();
   return *trial;
 }
 
-// The issue asks for 0.5 mm RMS on head and abdomen tip, 1 mm on wingtips, body pitch within 1°
-// and stroke plane within 2°. On this footage the tracker meets the head (0.36 mm) and stroke-plane
-// (≤ 0.11°) bounds, is just over on the wingtips (1.00 and 1.03 mm), and misses the abdomen tip
-// (1.46 mm: its template slides along the smooth end of the abdomen) and hence body pitch (1.14°).
-// The bounds below are the issue's where met and the measured performance plus a margin where not, so a regression fails
-// either way; the gap is reported in the issue note.
+// The bounds are the issue's: 0.5 mm RMS for head and abdomen tip, 1 mm for wingtips away from
+// reversals, body pitch within 1° and stroke plane within 2° of the truth. Measured on this
+// footage: head 0.21 mm, abdomen tip 0.39 mm, wingtips 0.77 and 0.81 mm, body pitch 0.43° RMS,
+// stroke plane ≤ 0.3° off. Before the tracker refused templates cut where a wing covers the seed
+// (here frame 0, a stroke reversal, hides the abdomen tip in cameras 1–4: their templates showed
+// the wing's edge and matched 4–6 px along the abdomen), kept each seed's sub-pixel position in its
+// template, stopped blending templates from its own matches (drift) and placed wingtips by the
+// silhouette's cap moments instead of the centroid of its outermost pixels (0.46 mm inside the
+// tip), the same footage gave 0.36, 1.46, 1.00 and 1.03 mm and 1.14°.
 // RMS 3D error of POINT over the frames KEEP accepts where it was reconstructed; N gets their count.
 template <typename Keep>
 double RmsError(const PointTracks3d& xyz, const PointTracks3d& truth, int point, Keep keep, int* n) {
@@ -90,11 +94,32 @@ TEST(PointTrackerTest, BodyPointsWithinHalfAMillimetreRms) {
   const PointTracks3d xyz = Reconstruct(t.cameras, t.tracked);
   for (int p = 0; p < 2; ++p) {
     int n = 0;
-    const double rms = RmsError(xyz, t.truth, p, [](int) { return true; }, &n);
-    EXPECT_GT(n, 150) << xyz.point_names[p];  // tracked nearly throughout
-    const double bound = p == 0 ? 0.5e-3 : 2.0e-3;  // head: the issue's; abdomen tip: measured 1.46 mm
-    EXPECT_LT(rms, bound) << xyz.point_names[p];
+    const double rms = RmsError(
+        xyz, t.truth, p, [](int) { return true; }, &n);
+    EXPECT_GT(n, 150) << xyz.point_names[p];       // tracked nearly throughout
+    EXPECT_LT(rms, 0.5e-3) << xyz.point_names[p];  // the issue's bound; measured 0.21 and 0.39 mm
   }
+}
+
+TEST(PointTrackerTest, EveryCameraFollowsTheBodyPointsWithinAPixel) {
+  // Each camera's own track, against the truth projected into it: a camera whose template shows
+  // something else (a wing over the seed) is off by several pixels while the others, agreeing,
+  // hide it in the 3D error. Measured: at most 0.68 px RMS (abdomen tip, front cameras); the
+  // wing-covered seed templates were 4–6 px off in cameras 1 and 2.
+  const TrackedTrial& t = Trial();
+  for (int p = 0; p < 2; ++p)
+    for (int c = 0; c < 6; ++c) {
+      double sum = 0;
+      int n = 0;
+      for (int f = 1; f < t.tracked.num_frames; ++f) {  // frame 0 holds the seeds
+        const Eigen::Vector2d uv = t.tracked.at(f, p, c);
+        if (!uv.allFinite()) continue;
+        sum += (uv - t.cameras[c].Project(t.truth.x_in_lab[t.truth.index(f, p)])).squaredNorm();
+        ++n;
+      }
+      EXPECT_GT(n, 80) << t.tracked.point_names[p] << " camera " << c + 1;  // wings hide them in the rest
+      EXPECT_LT(std::sqrt(sum / n), 1.0) << t.tracked.point_names[p] << " camera " << c + 1;
+    }
 }
 
 TEST(PointTrackerTest, WingtipsWithinAMillimetreRmsAwayFromReversals) {
@@ -110,7 +135,7 @@ TEST(PointTrackerTest, WingtipsWithinAMillimetreRmsAwayFromReversals) {
     int n = 0;
     const double rms = RmsError(xyz, t.truth, p, away_from_reversals, &n);
     EXPECT_GT(n, 90) << xyz.point_names[p];
-    EXPECT_LT(rms, 1.1e-3) << xyz.point_names[p];  // the issue's 1 mm; measured 1.00–1.03 mm
+    EXPECT_LT(rms, 1.0e-3) << xyz.point_names[p];  // the issue's bound; measured 0.77 and 0.81 mm
   }
 }
 
@@ -119,8 +144,8 @@ TEST(PointTrackerTest, KinematicsOfTheTrackedPointsMatchTheTruth) {
   const PointTracks3d xyz = Reconstruct(t.cameras, t.tracked);
   KinematicsOptions options;
   options.frame_rate_hz = 1000;
-  const Kinematics measured = ComputeKinematics(PointTrack(xyz, 0), PointTrack(xyz, 1), PointTrack(xyz, 2),
-                                                PointTrack(xyz, 3), options);
+  const Kinematics measured =
+      ComputeKinematics(PointTrack(xyz, 0), PointTrack(xyz, 1), PointTrack(xyz, 2), PointTrack(xyz, 3), options);
   const Kinematics truth = ComputeKinematics(PointTrack(t.truth, 0), PointTrack(t.truth, 1), PointTrack(t.truth, 2),
                                              PointTrack(t.truth, 3), options);
   const double deg = 180 / std::numbers::pi;
@@ -131,12 +156,13 @@ TEST(PointTrackerTest, KinematicsOfTheTrackedPointsMatchTheTruth) {
     pitch += std::pow((measured.frames[f].body_pitch_rad - truth.frames[f].body_pitch_rad) * deg, 2);
     ++n;
   }
-  EXPECT_LT(std::sqrt(pitch / n), 1.5);  // the issue: 1°; measured 1.14° (the abdomen tip's error)
+  EXPECT_LT(std::sqrt(pitch / n), 1.0);  // the issue's bound; measured 0.43°
   ASSERT_GE(measured.mean_half_strokes.size(), 4u);
   for (const auto& h : measured.mean_half_strokes) {
-    const auto& g = *std::min_element(truth.mean_half_strokes.begin(), truth.mean_half_strokes.end(),
-                                      [&](const auto& a, const auto& b) { return std::abs(a.mid_s - h.mid_s) < std::abs(b.mid_s - h.mid_s); });
-    EXPECT_NEAR(h.stroke_plane_rad * deg, g.stroke_plane_rad * deg, 2.0);  // the issue: within 2°
+    const auto& g = *std::min_element(
+        truth.mean_half_strokes.begin(), truth.mean_half_strokes.end(),
+        [&](const auto& a, const auto& b) { return std::abs(a.mid_s - h.mid_s) < std::abs(b.mid_s - h.mid_s); });
+    EXPECT_NEAR(h.stroke_plane_rad * deg, g.stroke_plane_rad * deg, 2.0);  // the issue's bound; measured ≤ 0.3°
   }
 }
 
