@@ -13,7 +13,10 @@ add_executable(hoverlab
   sweep_command.cpp
   synth_command.cpp
   track_command.cpp
-  fit_command.cpp)
+  fit_command.cpp
+  replay_command.cpp
+  replay_figures.cpp
+  dispatch.cpp)
 target_link_libraries(hoverlab PRIVATE hoverlab_fitting hoverlab_cfd hoverlab_calib hoverlab_tracking hoverlab_render hoverlab_flight CLI11::CLI11
                                        nlohmann_json::nlohmann_json)
 target_compile_definitions(hoverlab PRIVATE HOVERLAB_VERSION="${PROJECT_VERSION}")

@@ -24,5 +24,6 @@ Runner AddSweepCommand(CLI::App& app);
 Runner AddSynthCommand(CLI::App& app);
 Runner AddTrackCommand(CLI::App& app);
 Runner AddFitCommand(CLI::App& app);
+Runner AddReplayCommand(CLI::App& app);
 
 }  // namespace hoverlab::app

@@ -1,4 +1,7 @@
-// hoverlab figure: figures on their own. `wingbeat` draws one wingbeat of the quasi-steady moth
+// hoverlab figure: figures on their own.
+//   comparison, parameters, side-by-side: the figures of a replay (app/replay_figures.h) from a
+//     replay folder, one at a time (the maps are `hoverlab sweep` of DIR/maps/scenario.json);
+//   wingbeat: one wingbeat of the quasi-steady moth
 // like the study's Fig. 6a: the wingtip path seen from the moth's right side (lab x forward, z
 // up, hinge at the origin, hover posture), the instantaneous aerodynamic force of the wing pair
 // as arrows from the tip, and the path of the centre of pressure.
@@ -6,7 +9,10 @@
 #include <cstdio>
 
 #include "app/commands.h"
+#include "app/replay_figures.h"
 #include "core/atomic_output.h"
+#include "core/input_error.h"
+#include "sim/render/grey_image.h"
 #include "sim/flight/quasi_steady.h"
 #include "sim/model/mass_properties.h"
 #include "sim/render/line_plot.h"
@@ -63,6 +69,46 @@ int RunWingbeat(const WingbeatArgs& args) {
 
 }  // namespace
 
+struct ReplayFigureArgs {
+  std::string replay_dir, trial_dir, out_path;
+  int camera = 1, frame = -1;
+  double wingbeat = 1;
+};
+
+int RunComparison(const ReplayFigureArgs& args) {
+  const std::string dir = args.replay_dir + "/";
+  const nlohmann::json fit = ReadJsonFile(dir + "fit/fit.json");
+  const double period_s = fit["physical"]["scales"]["T_s"].get<double>();
+  WriteLinePlot(ComparisonFigure(dir + "kinematics/kinematics.csv", ReadSimulatedSamples(dir + "simulate/timeseries.csv"),
+                                 fit, period_s),
+                args.out_path);
+  std::printf("wrote %s\n", args.out_path.c_str());
+  return 0;
+}
+
+int RunParameters(const ReplayFigureArgs& args) {
+  WriteLinePlot(ParametersFigure(ReadJsonFile(args.replay_dir + "/fit/fit.json")), args.out_path);
+  std::printf("wrote %s\n", args.out_path.c_str());
+  return 0;
+}
+
+int RunSideBySide(const ReplayFigureArgs& args) {
+  const nlohmann::json summary = ReadJsonFile(args.replay_dir + "/summary.json");
+  std::string coefs = summary["views"]["coefs"].get<std::string>();
+  if (!coefs.empty() && coefs.front() != '/') coefs = args.replay_dir + "/" + coefs;
+  const std::string trial = args.trial_dir.empty() ? summary["trial"]["folder"].get<std::string>() : args.trial_dir;
+  SideBySideViews views(trial, args.replay_dir, coefs, args.camera);
+  const int frame = args.frame >= 0 ? args.frame
+                                    : static_cast<int>(std::lround(args.wingbeat * views.period_s() * views.frame_rate_hz()));
+  if (frame >= views.frames()) {
+    throw InputError("frame " + std::to_string(frame) + " is past the replay (" + std::to_string(views.frames()) +
+                     " frames)");
+  }
+  WritePng(views.Frame(frame), args.out_path);
+  std::printf("wrote %s (frame %d, camera %d)\n", args.out_path.c_str(), frame, args.camera);
+  return 0;
+}
+
 Runner AddFigureCommand(CLI::App& app) {
   app.require_subcommand(1);
   auto args = std::make_shared<WingbeatArgs>();
@@ -70,7 +116,25 @@ Runner AddFigureCommand(CLI::App& app) {
   wingbeat->add_option("--model", args->model_path, "moth model (trimmed)")->required();
   wingbeat->add_option("--out", args->out_path, "figure (.png or .svg)")->required();
   wingbeat->add_option("--arrows", args->arrows, "force arrows per wingbeat")->capture_default_str()->check(CLI::Range(1, 200));
-  return [args] { return RunWingbeat(*args); };
+
+  auto replay = std::make_shared<ReplayFigureArgs>();
+  CLI::App* comparison = app.add_subcommand("comparison", "a replay's measured against simulated pitch (Figs. 4e, 10, 15)");
+  CLI::App* parameters = app.add_subcommand("parameters", "a replay's fitted controller with its 95% intervals");
+  CLI::App* side = app.add_subcommand("side-by-side", "a replay's video frame beside the simulation, same camera (Fig. 14)");
+  for (CLI::App* sub : {comparison, parameters, side}) {
+    sub->add_option("--replay", replay->replay_dir, "folder written by hoverlab replay")->required();
+    sub->add_option("--out", replay->out_path, "figure (.png)")->required();
+  }
+  side->add_option("--trial", replay->trial_dir, "trial folder (default: the replay's)");
+  side->add_option("--camera", replay->camera, "camera (1-based)")->capture_default_str();
+  side->add_option("--wingbeat", replay->wingbeat, "time, in wingbeats from the start")->capture_default_str();
+  side->add_option("--frame", replay->frame, "frame (0-based), instead of --wingbeat");
+  return [=] {
+    if (comparison->parsed()) return RunComparison(*replay);
+    if (parameters->parsed()) return RunParameters(*replay);
+    if (side->parsed()) return RunSideBySide(*replay);
+    return RunWingbeat(*args);
+  };
 }
 
 }  // namespace hoverlab::app

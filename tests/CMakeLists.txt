@@ -86,11 +86,17 @@ endforeach()
 
 # The command line, run as a user runs it: exit codes, messages, outputs (and no partial outputs).
 hoverlab_test_binary(app_test LABEL unit SOURCES app/cli_test.cpp app/kinematics_cli_test.cpp app/cfd_cli_test.cpp app/model_cli_test.cpp
-                     app/flight_cli_test.cpp app/track_cli_test.cpp
+                     app/flight_cli_test.cpp app/track_cli_test.cpp app/fit_cli_test.cpp
                      LIBS hoverlab_calib hoverlab_flight)
 target_compile_definitions(app_test PRIVATE HOVERLAB_EXE="$<TARGET_FILE:hoverlab>"
                                             HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 add_dependencies(app_test hoverlab)
+
+# hoverlab replay on the shipped 20-wingbeat trial (validation: a whole chain, about a minute).
+hoverlab_test_binary(replay_test LABEL validation SOURCES app/replay_cli_test.cpp LIBS hoverlab_core)
+target_compile_definitions(replay_test PRIVATE HOVERLAB_EXE="$<TARGET_FILE:hoverlab>"
+                                               HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+add_dependencies(replay_test hoverlab)
 
 # A generator for the shipped example (data/examples/calibration), kept so it can be remade.
 add_executable(make_calibration_example tools/make_calibration_example.cpp)

@@ -17,7 +17,8 @@ add_library(hoverlab_render
   camera_rig.cpp
   video_writer.cpp
   synthetic_trial.cpp
-  isosurface.cpp)
+  isosurface.cpp
+  replay_views.cpp)
 target_link_libraries(hoverlab_render PUBLIC hoverlab_core hoverlab_model hoverlab_calib
                                       PRIVATE ${MGL_LIBRARY} PkgConfig::OSMESA ${OPENCV_SUBSET_LIBRARIES})
 target_include_directories(hoverlab_render SYSTEM PRIVATE ${MGL_INCLUDE_DIR} ${OPENCV_INCLUDE_DIR})

@@ -1,0 +1,210 @@
+#include "app/replay_figures.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <numbers>
+
+#include "app/flight_poses.h"
+#include "calib/dltdv_files.h"
+#include "calib/image_origin.h"
+#include "core/csv.h"
+#include "core/input_error.h"
+#include "sim/flight/scenario.h"
+#include "tracking/lab_frame.h"
+#include "tracking/trial.h"
+#include "tracking/video_source.h"
+
+namespace hoverlab::app {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+std::map<std::string, std::size_t> Columns(const CsvTable& table, const std::vector<std::string>& needed) {
+  std::map<std::string, std::size_t> column;
+  for (std::size_t c = 0; c < table.header.size(); ++c) column[table.header[c]] = c;
+  for (const std::string& name : needed) {
+    if (!column.count(name)) throw InputError::In(table.path, "no column '" + name + "'");
+  }
+  return column;
+}
+
+// The video of camera K in a trial folder: videos/camK.* or frames/camK/.
+std::string FindCameraVideo(const fs::path& trial, int camera) {
+  const std::string stem = "cam" + std::to_string(camera);
+  for (const char* folder : {"videos", "frames"}) {
+    const fs::path dir = trial / folder;
+    if (!fs::is_directory(dir)) continue;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      if (entry.path().stem() == stem) return entry.path().string();
+    }
+  }
+  throw InputError::In(trial.string(), "no video for camera " + std::to_string(camera) + " (videos/" + stem +
+                                           ".* or frames/" + stem + "/)");
+}
+
+GreyImage ToGrey(const VideoFrame& frame) {
+  GreyImage image;
+  image.width = frame.width;
+  image.height = frame.height;
+  image.pixels.resize(frame.pixels.size());
+  const int shift = frame.bit_depth - 8;
+  for (std::size_t i = 0; i < frame.pixels.size(); ++i) {
+    image.pixels[i] = static_cast<std::uint8_t>(shift > 0 ? frame.pixels[i] >> shift : frame.pixels[i]);
+  }
+  return image;
+}
+
+double Offset(const nlohmann::json& fit, const char* key) {
+  if (fit["estimates"].contains(key)) return fit["estimates"][key].get<double>();
+  return fit["fixed"].value(key, 0.0);
+}
+
+}  // namespace
+
+nlohmann::json ReadJsonFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError::In(path, "cannot open for reading");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError::In(path, std::string("not JSON: ") + e.what());
+  }
+}
+
+std::vector<FlightSample> ReadSimulatedSamples(const std::string& path) {
+  const CsvTable table = ReadCsv(path);
+  const auto column = Columns(table, {"t_s", "x_h_m", "z_h_m", "body_pitch_deg", "stroke_plane_deg"});
+  std::vector<FlightSample> samples;
+  for (const auto& row : table.rows) {
+    FlightSample s;
+    s.time_s = row[column.at("t_s")];
+    s.hinge_x_m = row[column.at("x_h_m")];
+    s.hinge_z_m = row[column.at("z_h_m")];
+    s.body_pitch_rad = row[column.at("body_pitch_deg")] / kDeg;
+    s.stroke_plane_rad = row[column.at("stroke_plane_deg")] / kDeg;
+    samples.push_back(s);
+  }
+  if (samples.size() < 2) throw InputError::In(path, "fewer than two samples");
+  return samples;
+}
+
+LinePlot ComparisonFigure(const std::string& kinematics_csv, const std::vector<FlightSample>& simulated,
+                          const nlohmann::json& fit, double period_s) {
+  const CsvTable k = ReadCsv(kinematics_csv);
+  const auto column = Columns(k, {"time_s", "body_pitch_deg", "stroke_plane_deg"});
+  const double t0 = k.rows.empty() ? 0.0 : k.rows[0][column.at("time_s")];
+  const double body_offset = Offset(fit, "body_pitch_offset_deg");
+  const double stroke_offset = Offset(fit, "stroke_plane_offset_deg");
+  LinePlot plot;
+  plot.title = "experiment (dots), fitted simulation (lines)";
+  plot.x_label = "t/T";
+  plot.y_label = "pitch (deg)";
+  PlotSeries body_m{"body \\theta_b, measured", {}, {}, "b ."}, stroke_m{"stroke plane \\beta, measured", {}, {}, "r ."};
+  PlotSeries body_s{"body, simulated", {}, {}, "b-2"}, stroke_s{"stroke plane, simulated", {}, {}, "r-2"};
+  for (const auto& row : k.rows) {
+    const double x = (row[column.at("time_s")] - t0) / period_s;
+    body_m.x.push_back(x);
+    body_m.y.push_back(row[column.at("body_pitch_deg")]);
+    stroke_m.x.push_back(x);
+    stroke_m.y.push_back(row[column.at("stroke_plane_deg")]);
+  }
+  for (const FlightSample& s : simulated) {
+    body_s.x.push_back(s.time_s / period_s);
+    body_s.y.push_back(s.body_pitch_rad * kDeg + body_offset);
+    stroke_s.x.push_back(s.time_s / period_s);
+    stroke_s.y.push_back(s.stroke_plane_rad * kDeg + stroke_offset);
+  }
+  plot.series = {body_m, stroke_m, body_s, stroke_s};
+  return plot;
+}
+
+LinePlot ParametersFigure(const nlohmann::json& fit) {
+  LinePlot plot;
+  plot.title = "fitted controller and 95% intervals";
+  plot.x_label = "1: G_C^*/0.29    2: G_V^*/4.35    3: t_C^*/1    4: t_V^*/20";
+  plot.y_label = "fraction of the map range";
+  const std::vector<std::pair<const char*, double>> keys{
+      {"G_C_star", 0.29}, {"G_V_star", 4.35}, {"t_C_star", 1.0}, {"t_V_star", 20.0}};
+  PlotSeries estimates{"estimate", {}, {}, "k o"};
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const auto& [key, range] = keys[i];
+    if (!fit["estimates"].contains(key)) continue;
+    const double x = static_cast<double>(i + 1);
+    estimates.x.push_back(x);
+    estimates.y.push_back(fit["estimates"][key].get<double>() / range);
+    if (fit["ci95"].is_object() && fit["ci95"][key].is_array()) {
+      const double lo = fit["ci95"][key][0].get<double>() / range, hi = fit["ci95"][key][1].get<double>() / range;
+      plot.arrows.push_back({x, lo, x, hi, "b-2"});
+      plot.series.push_back({"", {x, x}, {lo, hi}, "b _"});
+    }
+  }
+  plot.series.push_back({"", {0.5, 4.5}, {0.0, 0.0}, "k:"});
+  plot.series.push_back(estimates);
+  return plot;
+}
+
+SideBySideViews::SideBySideViews(const std::string& trial_dir, const std::string& replay_dir,
+                                 const std::string& coefs_path, int camera) {
+  const fs::path trial(trial_dir), replay(replay_dir);
+  const TrialConfig config = ReadTrialConfig((trial / "trial.json").string());
+  const Scenario scenario = LoadScenario((replay / "fit" / "fitted_scenario.json").string());
+  moth_ = LoadMothModel(scenario.model_path);
+  meshes_ = MakeMothMeshes(moth_);
+  simulated_ = ReadSimulatedSamples((replay / "simulate" / "timeseries.csv").string());
+  const std::vector<DltCamera> cameras = ReadDltCoefficients(coefs_path);
+  if (camera < 1 || camera > static_cast<int>(cameras.size())) {
+    throw InputError::In(coefs_path, "no camera " + std::to_string(camera) + ": the calibration has " +
+                                         std::to_string(cameras.size()));
+  }
+  video_ = OpenVideo(FindCameraVideo(trial, camera));
+  width_ = video_->info().width;
+  height_ = video_->info().height;
+  camera_ = cameras[camera - 1];
+  if (config.image_origin == "lower-left") camera_ = FlipDltVertically(camera_, height_);
+  frame_rate_hz_ = config.frame_rate_hz;
+
+  const nlohmann::json kinematics = ReadJsonFile((replay / "kinematics" / "kinematics.json").string());
+  const auto vec = [](const nlohmann::json& j) { return Eigen::Vector3d(j[0], j[1], j[2]); };
+  const Eigen::Matrix3d calibration_from_lab =
+      LabFromCalib(vec(kinematics["up_in_calib"]), vec(kinematics["forward_in_lab_rows"])).transpose();
+  const std::string xyz_path = (replay / "reconstruct" / "xyzpts.csv").string();
+  const PointTracks3d xyz = ReadXyzpts(xyz_path);
+  const auto index_of = [&](const std::string& role) {
+    const std::string name = config.points.count(role) ? config.points.at(role) : role;
+    for (std::size_t p = 0; p < xyz.point_names.size(); ++p) {
+      if (xyz.point_names[p] == name) return static_cast<int>(p);
+    }
+    throw InputError::In(xyz_path, "no point '" + name + "' (points." + role + " of trial.json)");
+  };
+  const int head = index_of("head"), abdomen = index_of("abdomen");
+  const int points = static_cast<int>(xyz.point_names.size());
+  int first = 0;
+  while (first < xyz.num_frames && !(xyz.x_in_lab[first * points + head].allFinite() &&
+                                     xyz.x_in_lab[first * points + abdomen].allFinite())) {
+    ++first;
+  }
+  if (first == xyz.num_frames) throw InputError::In(xyz_path, "head and abdomen tip are never both reconstructed");
+  placement_ = PlaceOnMeasuredPoints(moth_, PoseAt(simulated_, first / frame_rate_hz_), calibration_from_lab,
+                                     xyz.x_in_lab[first * points + head], xyz.x_in_lab[first * points + abdomen]);
+  renderer_ = std::make_unique<OsmesaRenderer>(width_, height_);
+  frames_ = std::min(video_->info().frame_count,
+                     static_cast<int>(std::floor(simulated_.back().time_s * frame_rate_hz_ + 1e-9)) + 1);
+}
+
+SideBySideViews::~SideBySideViews() = default;
+
+GreyImage SideBySideViews::Frame(int frame, double* recorded_nonblank, double* rendered_nonblank) {
+  const GreyImage recorded = ToGrey(video_->Frame(frame));
+  const GreyImage rendered = RenderThroughCamera(renderer_.get(), moth_, meshes_,
+                                                 PoseAt(simulated_, frame / frame_rate_hz_), placement_, camera_,
+                                                 width_, height_);
+  if (recorded_nonblank) *recorded_nonblank = NonBlankFraction(recorded);
+  if (rendered_nonblank) *rendered_nonblank = NonBlankFraction(rendered);
+  return SideBySide(recorded, rendered);
+}
+
+}  // namespace hoverlab::app
