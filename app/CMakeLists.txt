@@ -11,6 +11,7 @@ add_executable(hoverlab
   cfd_command.cpp
   simulate_command.cpp
   sweep_command.cpp
+  mpi_world.cpp
   synth_command.cpp
   track_command.cpp
   fit_command.cpp
@@ -21,3 +22,9 @@ target_link_libraries(hoverlab PRIVATE hoverlab_fitting hoverlab_cfd hoverlab_ca
                                        nlohmann_json::nlohmann_json)
 target_compile_definitions(hoverlab PRIVATE HOVERLAB_VERSION="${PROJECT_VERSION}")
 hoverlab_target_defaults(hoverlab)
+# MPI only to spread a sweep's cells over the ranks of `mpirun -np N` (app/mpi_world.h); the
+# libraries stay free of it (DESIGN.md §2). Only MPI's C API is used; its deprecated C++ bindings
+# are skipped.
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI REQUIRED COMPONENTS CXX)
+target_link_libraries(hoverlab PRIVATE MPI::MPI_CXX)

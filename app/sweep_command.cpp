@@ -1,6 +1,10 @@
 // hoverlab sweep: the study's stability maps (Figs. 9 and 13) for a neurosensory scenario — every
 // cell simulated (peak stroke-plane tilt over the run, diverged or not) and checked against the
 // rightmost root of its linearisation (growth_rate_per_s) — as map.csv, map.json and map.png.
+// Under `mpirun -np N` the ranks split the cells (strided shares, OpenMP within each rank) and rank
+// 0 gathers them and writes everything; the map is the same bit for bit as one process's.
+// Everything a user can get wrong is checked before the ranks first talk, so bad input ends every
+// rank with status 2 and nobody waits for a rank that has left.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +12,7 @@
 #include <numbers>
 
 #include "app/commands.h"
+#include "app/mpi_world.h"
 #include "app/progress_bar.h"
 #include "core/atomic_output.h"
 #include "core/csv_writer.h"
@@ -85,9 +90,25 @@ int RunSweepCommand(const SweepArgs& args) {
   const ReducedModel model = LoadScenarioModel(scenario);
   const Perturbation<double> perturbation = scenario.PerturbationInSi(model.period_s);
 
-  ProgressBar bar(options.roots ? "sweep (simulations, then roots)" : "sweep (simulations)");
-  const SweepMap map = RunSweep(model, scenario.controller, perturbation, scenario.RunOptions(), options,
-                                [&](int done, int total) { bar.Update(done, total); });
+  const MpiWorld world;
+  options.share_index = world.rank();
+  options.share_count = world.size();
+  std::string label = options.roots ? "sweep (simulations, then roots)" : "sweep (simulations)";
+  // Rank 0 draws its own share's progress: the shares are strided, so it stands for them all.
+  if (world.size() > 1) label += " [rank 0's share of " + std::to_string(world.size()) + " ranks]";
+  ProgressBar bar(label);
+  SweepProgress progress;
+  if (world.root()) progress = [&](int done, int total) { bar.Update(done, total); };
+  SweepMap map;
+  try {
+    map = RunSweep(model, scenario.controller, perturbation, scenario.RunOptions(), options, progress);
+    const auto shares = world.GatherAtRoot(PackShareResults(map, world.rank(), world.size()));
+    for (int r = 1; r < static_cast<int>(shares.size()); ++r) UnpackShareResults(shares[r], r, world.size(), &map);
+  } catch (const std::exception& e) {
+    if (world.size() == 1) throw;
+    world.Abort(e.what(), 1);  // one rank failed alone (the input was checked): do not leave the others waiting
+  }
+  if (!world.root()) return 0;
   const double seconds = bar.elapsed_s();
 
   AgreementOptions agreement_options;
@@ -112,6 +133,7 @@ int RunSweepCommand(const SweepArgs& args) {
   summary["cells_unstable"] = unstable;
   summary["cells_diverged"] = diverged;
   summary["seconds"] = seconds;
+  summary["processes"] = world.size();
   if (options.roots) {
     summary["agreement"] = {
         {"rule",

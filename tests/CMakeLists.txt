@@ -86,10 +86,11 @@ endforeach()
 
 # The command line, run as a user runs it: exit codes, messages, outputs (and no partial outputs).
 hoverlab_test_binary(app_test LABEL unit SOURCES app/cli_test.cpp app/kinematics_cli_test.cpp app/cfd_cli_test.cpp app/model_cli_test.cpp
-                     app/flight_cli_test.cpp app/track_cli_test.cpp app/fit_cli_test.cpp
+                     app/flight_cli_test.cpp app/track_cli_test.cpp app/sweep_mpi_test.cpp app/fit_cli_test.cpp
                      LIBS hoverlab_calib hoverlab_flight)
 target_compile_definitions(app_test PRIVATE HOVERLAB_EXE="$<TARGET_FILE:hoverlab>"
-                                            HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+                                            HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+                                            HOVERLAB_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 add_dependencies(app_test hoverlab)
 
 # hoverlab replay on the shipped 20-wingbeat trial (validation: a whole chain, about a minute).

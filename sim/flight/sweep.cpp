@@ -1,6 +1,7 @@
 #include "sim/flight/sweep.h"
 
 #include <atomic>
+#include <cassert>
 
 #include "sim/flight/linearisation.h"
 
@@ -50,7 +51,9 @@ SweepMap RunSweep(const ReducedModel& model, const ControllerSettings& base, con
     }
   }
   run.record = false;
-  const int total = cells * (options.roots ? 2 : 1);
+  const std::vector<int> share = ShareCells(cells, options.share_index, options.share_count);
+  const int share_cells = static_cast<int>(share.size());
+  const int total = share_cells * (options.roots ? 2 : 1);
   const int report_every = std::max(1, total / 200);
   std::atomic<int> done{0};
   auto tick = [&] {
@@ -62,8 +65,8 @@ SweepMap RunSweep(const ReducedModel& model, const ControllerSettings& base, con
   };
 
 #pragma omp parallel for schedule(dynamic, 4)
-  for (int k = 0; k < cells; ++k) {
-    SweepCell& cell = map.cells[k];
+  for (int s = 0; s < share_cells; ++s) {
+    SweepCell& cell = map.cells[share[s]];
     const FlightRun result = RunFlight(model, cell.controller, perturbation, run);
     cell.peak_tilt_rad = result.peak_tilt_rad;
     cell.diverged = result.diverged;
@@ -71,8 +74,8 @@ SweepMap RunSweep(const ReducedModel& model, const ControllerSettings& base, con
   }
   if (options.roots) {
 #pragma omp parallel for schedule(dynamic, 4)
-    for (int k = 0; k < cells; ++k) {
-      SweepCell& cell = map.cells[k];
+    for (int s = 0; s < share_cells; ++s) {
+      SweepCell& cell = map.cells[share[s]];
       const CharacteristicRoot root = RightmostRoot(LinearisedClosedLoop(model, cell.controller), options.root_options);
       cell.growth_rate_per_s = root.growth_rate_per_s();
       cell.root_refined = root.refined;
@@ -80,6 +83,37 @@ SweepMap RunSweep(const ReducedModel& model, const ControllerSettings& base, con
     }
   }
   return map;
+}
+
+std::vector<int> ShareCells(int cells, int share_index, int share_count) {
+  assert(share_count >= 1 && share_index >= 0 && share_index < share_count);
+  std::vector<int> share;
+  share.reserve(cells / share_count + 1);
+  for (int k = share_index; k < cells; k += share_count) share.push_back(k);
+  return share;
+}
+
+std::vector<double> PackShareResults(const SweepMap& map, int share_index, int share_count) {
+  std::vector<double> packed;
+  for (int k : ShareCells(static_cast<int>(map.cells.size()), share_index, share_count)) {
+    const SweepCell& cell = map.cells[k];
+    packed.insert(packed.end(), {cell.peak_tilt_rad, cell.diverged ? 1.0 : 0.0, cell.growth_rate_per_s,
+                                 cell.root_refined ? 1.0 : 0.0});
+  }
+  return packed;
+}
+
+void UnpackShareResults(const std::vector<double>& packed, int share_index, int share_count, SweepMap* map) {
+  const std::vector<int> share = ShareCells(static_cast<int>(map->cells.size()), share_index, share_count);
+  assert(packed.size() == share.size() * kSweepCellResults);
+  for (std::size_t s = 0; s < share.size(); ++s) {
+    const double* values = &packed[s * kSweepCellResults];
+    SweepCell& cell = map->cells[share[s]];
+    cell.peak_tilt_rad = values[0];
+    cell.diverged = values[1] != 0;
+    cell.growth_rate_per_s = values[2];
+    cell.root_refined = values[3] != 0;
+  }
 }
 
 }  // namespace hoverlab

@@ -13,8 +13,9 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-inline CommandResult RunHoverlab(const std::string& args) {
-  const std::string command = std::string(HOVERLAB_EXE) + " " + args + " 2>&1";
+// Runs COMMAND_LINE through the shell (for a launcher in front of hoverlab: mpirun ... HOVERLAB_EXE ...).
+inline CommandResult RunCommand(const std::string& command_line) {
+  const std::string command = command_line + " 2>&1";
   CommandResult result;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) return result;
@@ -25,5 +26,7 @@ inline CommandResult RunHoverlab(const std::string& args) {
   result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
 }
+
+inline CommandResult RunHoverlab(const std::string& args) { return RunCommand(std::string(HOVERLAB_EXE) + " " + args); }
 
 }  // namespace hoverlab::testing

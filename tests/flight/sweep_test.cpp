@@ -58,6 +58,57 @@ TEST(SweepTest, EachCellIsTheRunOfItsController) {
   }
 }
 
+TEST(SweepTest, SharesAreStridedAndCoverEveryCellOnce) {
+  EXPECT_EQ(ShareCells(7, 0, 3), (std::vector<int>{0, 3, 6}));
+  EXPECT_EQ(ShareCells(7, 2, 3), (std::vector<int>{2, 5}));
+  EXPECT_TRUE(ShareCells(2, 2, 3).empty());  // more processes than cells
+  std::vector<int> seen(23, 0);
+  for (int s = 0; s < 4; ++s) {
+    for (int k : ShareCells(23, s, 4)) ++seen[k];
+  }
+  EXPECT_EQ(seen, std::vector<int>(23, 1));
+}
+
+// What `mpirun -np 3 hoverlab sweep` does, without MPI: each share run alone, packed, and unpacked
+// into one map, which must equal the map of one process bit for bit (the CSV is compared byte for
+// byte in tests/app/sweep_mpi_test.cpp).
+TEST(SweepTest, MergedSharesEqualTheWholeMap) {
+  const ReducedModel model = testing::DefaultReducedModel();
+  SweepOptions options = StudySweep(SweepVariables::kGains, 5);
+  FlightRunOptions run;
+  run.duration_wingbeats = 4;
+  const ControllerSettings base{ControllerType::kNeurosensory, 0.2, 0.1, 0.1, 1};
+  const SweepMap whole = RunSweep(model, base, Tilt10(), run, options);
+  constexpr int kShares = 3;
+  SweepMap merged;
+  for (int s = 0; s < kShares; ++s) {
+    options.share_index = s;
+    options.share_count = kShares;
+    int last_total = -1;
+    const SweepMap share = RunSweep(model, base, Tilt10(), run, options, [&](int, int total) { last_total = total; });
+    EXPECT_EQ(last_total, 2 * static_cast<int>(ShareCells(25, s, kShares).size()));  // its own cells, sims and roots
+    EXPECT_TRUE(std::isnan(share.cells[(s + 1) % kShares].peak_tilt_rad));           // another share's: untouched
+    const std::vector<double> packed = PackShareResults(share, s, kShares);
+    ASSERT_EQ(packed.size(), ShareCells(25, s, kShares).size() * kSweepCellResults);
+    if (s == 0) merged = share;
+    UnpackShareResults(packed, s, kShares, &merged);
+  }
+  ASSERT_EQ(merged.cells.size(), whole.cells.size());
+  int diverged = 0;
+  for (std::size_t k = 0; k < whole.cells.size(); ++k) {
+    const SweepCell &a = whole.cells[k], &b = merged.cells[k];
+    EXPECT_EQ(a.controller.G_C_star, b.controller.G_C_star) << k;
+    EXPECT_EQ(a.controller.G_V_star, b.controller.G_V_star) << k;
+    EXPECT_EQ(a.peak_tilt_rad, b.peak_tilt_rad) << k;  // exact: the same computation, wherever it ran
+    EXPECT_EQ(a.diverged, b.diverged) << k;
+    EXPECT_EQ(a.growth_rate_per_s, b.growth_rate_per_s) << k;
+    EXPECT_EQ(a.root_refined, b.root_refined) << k;
+    diverged += a.diverged;
+  }
+  EXPECT_GT(diverged, 0);  // the map holds both verdicts, so a swapped cell would show
+  EXPECT_LT(diverged, 25);
+}
+
 // The rule for "away from the boundary" is map_agreement.h's: |σ − ln(20°/10°)/D| ≥ 1/D.
 void ExpectAgreement(SweepVariables vary) {
   const ReducedModel model = testing::DefaultReducedModel();
