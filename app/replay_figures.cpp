@@ -32,20 +32,6 @@ std::map<std::string, std::size_t> Columns(const CsvTable& table, const std::vec
   return column;
 }
 
-// The video of camera K in a trial folder: videos/camK.* or frames/camK/.
-std::string FindCameraVideo(const fs::path& trial, int camera) {
-  const std::string stem = "cam" + std::to_string(camera);
-  for (const char* folder : {"videos", "frames"}) {
-    const fs::path dir = trial / folder;
-    if (!fs::is_directory(dir)) continue;
-    for (const auto& entry : fs::directory_iterator(dir)) {
-      if (entry.path().stem() == stem) return entry.path().string();
-    }
-  }
-  throw InputError::In(trial.string(), "no video for camera " + std::to_string(camera) + " (videos/" + stem +
-                                           ".* or frames/" + stem + "/)");
-}
-
 GreyImage ToGrey(const VideoFrame& frame) {
   GreyImage image;
   image.width = frame.width;
@@ -160,7 +146,7 @@ SideBySideViews::SideBySideViews(const std::string& trial_dir, const std::string
     throw InputError::In(coefs_path, "no camera " + std::to_string(camera) + ": the calibration has " +
                                          std::to_string(cameras.size()));
   }
-  video_ = OpenVideo(FindCameraVideo(trial, camera));
+  video_ = OpenVideo(FindTrialVideo(trial.string(), camera));
   width_ = video_->info().width;
   height_ = video_->info().height;
   camera_ = cameras[camera - 1];

@@ -21,20 +21,6 @@ struct TrackArgs {
   TrackerOptions options;
 };
 
-// videos/camN.* (any extension OpenCV or the .cine reader takes), or frames/camN/ folders.
-std::string FindVideo(const fs::path& trial, int camera) {
-  const std::string stem = "cam" + std::to_string(camera);
-  for (const char* folder : {"videos", "frames"}) {
-    const fs::path dir = trial / folder;
-    if (!fs::is_directory(dir)) continue;
-    for (const auto& entry : fs::directory_iterator(dir)) {
-      if (entry.path().stem() == stem) return entry.path().string();
-    }
-  }
-  throw InputError::In(trial.string(), "no video for camera " + std::to_string(camera) + " (expected videos/" + stem +
-                                           ".mp4, .avi, .cine, ... or frames/" + stem + "/)");
-}
-
 int RunTrack(const TrackArgs& args) {
   const fs::path trial_dir(args.trial_dir);
   const TrialConfig trial = ReadTrialConfig((trial_dir / "trial.json").string());
@@ -47,10 +33,10 @@ int RunTrack(const TrackArgs& args) {
   std::vector<std::unique_ptr<VideoSource>> owned;
   std::vector<VideoSource*> videos;
   for (int c = 1; c <= seeds.num_cameras; ++c) {
-    owned.push_back(OpenVideo(FindVideo(trial_dir, c)));
+    owned.push_back(OpenVideo(FindTrialVideo(trial_dir.string(), c)));
     videos.push_back(owned.back().get());
     if (owned.back()->info().frame_count < seeds.num_frames) {
-      throw InputError::In(FindVideo(trial_dir, c), "has " + std::to_string(owned.back()->info().frame_count) +
+      throw InputError::In(FindTrialVideo(trial_dir.string(), c), "has " + std::to_string(owned.back()->info().frame_count) +
                                                         " frames; the seeds file has " + std::to_string(seeds.num_frames));
     }
   }

@@ -186,4 +186,19 @@ std::vector<std::uint8_t> ToEightBit(const VideoFrame& frame) {
   return out;
 }
 
+std::string FindTrialVideo(const std::string& trial_dir, int camera) {
+  namespace fs = std::filesystem;
+  const fs::path trial(trial_dir);
+  const std::string stem = "cam" + std::to_string(camera);
+  for (const char* folder : {"videos", "frames"}) {
+    const fs::path dir = trial / folder;
+    if (!fs::is_directory(dir)) continue;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      if (entry.path().stem() == stem) return entry.path().string();
+    }
+  }
+  throw InputError::In(trial.string(), "no video for camera " + std::to_string(camera) + " (expected videos/" + stem +
+                                           ".mp4, .avi, .cine, ... or frames/" + stem + "/)");
+}
+
 }  // namespace hoverlab

@@ -42,6 +42,10 @@ class VideoSource {
 // when the path does not exist or cannot be opened.
 std::unique_ptr<VideoSource> OpenVideo(const std::string& path);
 
+// Camera CAMERA's (1-based) recording in a trial folder (DESIGN.md §4): videos/camN.* (any extension
+// OpenCV or the .cine reader takes) or a frames/camN/ folder. Throws InputError naming the folder.
+std::string FindTrialVideo(const std::string& trial_dir, int camera);
+
 // 8-bit view of a frame: the top 8 significant bits (value >> (bit_depth − 8)).
 std::vector<std::uint8_t> ToEightBit(const VideoFrame& frame);
 

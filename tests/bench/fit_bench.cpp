@@ -12,24 +12,8 @@
 namespace hoverlab {
 namespace {
 
-ControllerFitOptions Options() {
-  ControllerFitOptions options;
-  for (int k : {kRateGainStar, kAngleGainStar, kRateLatencyStar, kAngleLatencyStar, kInitialTiltDeg,
-                kBodyPitchOffsetDeg, kStrokePlaneOffsetDeg}) {
-    options.free[k] = true;
-  }
-  return options;
-}
-
-FitVector Start() {
-  FitVector p = testing::CaseOneTruth();
-  p[kRateGainStar] = 0.12;
-  p[kAngleGainStar] = 0.3;
-  p[kRateLatencyStar] = 0.4;
-  p[kAngleLatencyStar] = 2.0;
-  p[kInitialTiltDeg] = 6;
-  return p;
-}
+ControllerFitOptions Options() { return testing::TiltFitOptions(); }
+FitVector Start() { return testing::OffStart(); }
 
 void BM_Residuals(benchmark::State& state, bool jacobian) {
   const ReducedModel model = testing::DefaultReducedModel();

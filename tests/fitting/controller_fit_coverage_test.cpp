@@ -14,16 +14,9 @@ namespace {
 TEST(ControllerFitCoverage, TrueValuesInsideTheirIntervalsInNineOfTenSeeds) {
   const ReducedModel model = testing::DefaultReducedModel();
   const FitVector truth = testing::CaseOneTruth();
-  ControllerFitOptions options;
+  const ControllerFitOptions options = testing::TiltFitOptions();
   const std::vector<int> checked{kRateGainStar, kAngleGainStar, kRateLatencyStar, kAngleLatencyStar, kInitialTiltDeg};
-  for (int k : checked) options.free[k] = true;
-  options.free[kBodyPitchOffsetDeg] = options.free[kStrokePlaneOffsetDeg] = true;
-  FitVector start = truth;
-  start[kRateGainStar] = 0.12;
-  start[kAngleGainStar] = 0.3;
-  start[kRateLatencyStar] = 0.4;
-  start[kAngleLatencyStar] = 2.0;
-  start[kInitialTiltDeg] = 6;
+  const FitVector start = testing::OffStart();
   std::vector<int> inside(kFitParameterCount, 0);
   for (unsigned seed = 1; seed <= 10; ++seed) {
     const MeasuredPitch measured = testing::SyntheticPitch(model, truth, 20, 0.5, 100 + seed);

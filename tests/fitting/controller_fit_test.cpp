@@ -13,25 +13,8 @@
 namespace hoverlab {
 namespace {
 
-ControllerFitOptions TiltFitOptions() {
-  ControllerFitOptions options;
-  for (int k : {kRateGainStar, kAngleGainStar, kRateLatencyStar, kAngleLatencyStar, kInitialTiltDeg,
-                kBodyPitchOffsetDeg, kStrokePlaneOffsetDeg}) {
-    options.free[k] = true;
-  }
-  return options;
-}
-
-// A start away from the truth in every parameter, as a user's scenario would be.
-FitVector OffStart() {
-  FitVector p = testing::CaseOneTruth();
-  p[kRateGainStar] = 0.12;
-  p[kAngleGainStar] = 0.3;
-  p[kRateLatencyStar] = 0.4;
-  p[kAngleLatencyStar] = 2.0;
-  p[kInitialTiltDeg] = 6;
-  return p;
-}
+using testing::OffStart;
+using testing::TiltFitOptions;
 
 TEST(ControllerFit, RecoversNoiseFreeParametersToOnePartInTenThousand) {
   const ReducedModel model = testing::DefaultReducedModel();

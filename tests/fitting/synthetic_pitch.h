@@ -10,6 +10,7 @@
 #include <random>
 #include <string>
 
+#include "fitting/controller_fit.h"
 #include "fitting/measured_pitch.h"
 #include "fitting/pitch_model.h"
 
@@ -24,6 +25,27 @@ inline FitVector CaseOneTruth() {
   p[kAngleLatencyStar] = 1.0;
   p[kInitialTiltDeg] = 10;
   p[kPulseWidthWingbeats] = 1;
+  return p;
+}
+
+// The fit of the issue: the four controller parameters, the initial tilt and the two offsets free.
+inline ControllerFitOptions TiltFitOptions() {
+  ControllerFitOptions options;
+  for (int k : {kRateGainStar, kAngleGainStar, kRateLatencyStar, kAngleLatencyStar, kInitialTiltDeg,
+                kBodyPitchOffsetDeg, kStrokePlaneOffsetDeg}) {
+    options.free[k] = true;
+  }
+  return options;
+}
+
+// A start away from the truth in every parameter, as a user's scenario would be.
+inline FitVector OffStart() {
+  FitVector p = CaseOneTruth();
+  p[kRateGainStar] = 0.12;
+  p[kAngleGainStar] = 0.3;
+  p[kRateLatencyStar] = 0.4;
+  p[kAngleLatencyStar] = 2.0;
+  p[kInitialTiltDeg] = 6;
   return p;
 }
 
