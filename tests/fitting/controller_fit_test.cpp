@@ -146,3 +146,30 @@ TEST(MeasuredPitch, ReadsDegreesIntoRadiansFromTheFirstTime) {
 
 }  // namespace
 }  // namespace hoverlab
+
+namespace hoverlab {
+namespace {
+
+TEST(ControllerFit, BootstrapOverWingbeatsAgreesWithTheCovarianceIntervals) {
+  const ReducedModel model = testing::DefaultReducedModel();
+  const MeasuredPitch measured = testing::SyntheticPitch(model, testing::CaseOneTruth(), 12, 0.5, 11);
+  ControllerFitOptions options = TiltFitOptions();
+  options.bootstrap_samples = 12;
+  const ControllerFit fit = FitController(model, measured, OffStart(), options);
+  ASSERT_TRUE(fit.covariance_ok);
+  EXPECT_GE(fit.bootstrap_samples, 10);  // resamples whose polish converged
+  for (int k : {kRateGainStar, kAngleGainStar, kAngleLatencyStar, kInitialTiltDeg}) {
+    // Percentiles of 12 resamples bracket the estimate, and their spread is the covariance
+    // interval's to within a factor of 4 either way (12 resamples estimate a 95 % range coarsely:
+    // their 2.5-97.5 % span is roughly the 8-92 % one).
+    EXPECT_LE(fit.bootstrap_low[k], fit.estimate[k]) << FitParameters()[k].key;
+    EXPECT_GE(fit.bootstrap_high[k], fit.estimate[k]) << FitParameters()[k].key;
+    const double bootstrap_width = fit.bootstrap_high[k] - fit.bootstrap_low[k];
+    const double covariance_width = fit.ci95_high[k] - fit.ci95_low[k];
+    EXPECT_GT(bootstrap_width, covariance_width / 4) << FitParameters()[k].key;
+    EXPECT_LT(bootstrap_width, covariance_width * 4) << FitParameters()[k].key;
+  }
+}
+
+}  // namespace
+}  // namespace hoverlab
