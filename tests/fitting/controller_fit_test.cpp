@@ -173,3 +173,34 @@ TEST(ControllerFit, BootstrapOverWingbeatsAgreesWithTheCovarianceIntervals) {
 
 }  // namespace
 }  // namespace hoverlab
+
+namespace hoverlab {
+namespace {
+
+TEST(ControllerFit, RecoversAMomentPulseAndTheControllerFromNoiseFreeKinematics) {
+  const ReducedModel model = testing::DefaultReducedModel();
+  FitVector truth = testing::CaseOneTruth();
+  truth[kInitialTiltDeg] = 0;
+  truth[kPulseMomentStar] = 0.02;  // 1.6e-5 N m for the default moth, a vortex ring's nose-up kick
+  truth[kPulseOnsetWingbeats] = 1.5;
+  truth[kPulseWidthWingbeats] = 1.0;
+  const MeasuredPitch measured = testing::SyntheticPitch(model, truth, 20, 0.0, 2);
+  ControllerFitOptions options = TiltFitOptions();
+  options.free[kInitialTiltDeg] = false;
+  options.free[kPulseMomentStar] = options.free[kPulseOnsetWingbeats] = options.free[kPulseWidthWingbeats] = true;
+  FitVector start = OffStart();
+  start[kInitialTiltDeg] = 0;
+  start[kPulseMomentStar] = 0.01;
+  start[kPulseOnsetWingbeats] = 1.0;
+  start[kPulseWidthWingbeats] = 1.4;
+  const ControllerFit fit = FitController(model, measured, start, options);
+  // Noise-free data from the model itself: the 1e-4 relative.
+  for (int k : {kRateGainStar, kAngleGainStar, kRateLatencyStar, kAngleLatencyStar, kPulseMomentStar,
+                kPulseOnsetWingbeats, kPulseWidthWingbeats}) {
+    EXPECT_NEAR(fit.estimate[k], truth[k], 1e-4 * std::abs(truth[k])) << FitParameters()[k].key;
+  }
+  EXPECT_TRUE(fit.identifiable);
+}
+
+}  // namespace
+}  // namespace hoverlab
