@@ -9,6 +9,7 @@ add_executable(hoverlab
   figure_command.cpp
   mesh_command.cpp
   cfd_command.cpp
+  cfd_moth_run.cpp
   simulate_command.cpp
   sweep_command.cpp
   mpi_world.cpp

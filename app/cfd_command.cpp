@@ -8,8 +8,10 @@
 #include <optional>
 #include <sstream>
 
+#include "app/cfd_moth_run.h"
 #include "app/commands.h"
 #include "core/atomic_output.h"
+#include "core/input_error.h"
 #include "core/csv_writer.h"
 #include "sim/cfd/case_file.h"
 #include "sim/cfd/checkpoint.h"
@@ -39,6 +41,12 @@ int RunCfd(const CfdArgs& args) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines appear as they happen, also in a log file
   cfd::CfdCase c = cfd::LoadCfdCase(args.case_path);
   if (args.steps >= 0) c.steps = args.steps;
+  if (c.moth) {
+    // Moving bodies: the placement and the flight state are not in a checkpoint yet.
+    if (!args.restart_path.empty())
+      throw InputError::In(args.case_path, "moth: a case with a moving moth cannot be restarted from a checkpoint");
+    return RunMothCfd(c, c.steps, args.out_dir);
+  }
   const cfd::Grid grid = c.MakeGrid();
   const std::vector<TriangleMesh> bodies = c.MakeBodies();
   std::unique_ptr<cfd::GhostCells> ghosts;

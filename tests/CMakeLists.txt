@@ -66,14 +66,18 @@ endforeach()
 # hoverlab_cfd: fast checks (unit) and the published-number reproductions (validation, minutes).
 hoverlab_test_binary(cfd_test LABEL unit
   SOURCES cfd/grid_test.cpp cfd/multigrid_test.cpp cfd/taylor_green_test.cpp cfd/immersed_boundary_test.cpp
-          cfd/boundary_test.cpp cfd/case_file_test.cpp
+          cfd/boundary_test.cpp cfd/case_file_test.cpp cfd/surface_forces_test.cpp
   LIBS hoverlab_cfd)
 hoverlab_test_binary(cfd_validation_test LABEL validation
-  SOURCES cfd/cavity_test.cpp
+  SOURCES cfd/cavity_test.cpp cfd/sphere_test.cpp
   LIBS hoverlab_cfd)
 foreach(target cfd_test cfd_validation_test)
   target_compile_definitions(${target} PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endforeach()
+# HYPRE against our multigrid, in a binary of its own: it starts MPI (see the file's comment).
+if(HOVERLAB_HYPRE)
+  hoverlab_test_binary(cfd_hypre_test LABEL unit SOURCES cfd/hypre_poisson_test.cpp LIBS hoverlab_cfd)
+endif()
 
 # hoverlab_fitting: the controller fit (unit), and the coverage of its intervals over ten seeds
 # (validation: ten complete fits).
@@ -107,3 +111,14 @@ hoverlab_target_defaults(make_calibration_example)
 if(HOVERLAB_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# Moving immersed bodies, rigid-body coupling and the flying moth (issue 8): unit checks and the
+# validations (oscillating sphere, fixed-body hover; minutes).
+hoverlab_test_binary(cfd_moving_test LABEL unit
+  SOURCES cfd/moving_body_test.cpp cfd/rigid_body_coupling_test.cpp cfd/moth_case_test.cpp
+  LIBS hoverlab_cfd)
+target_compile_definitions(cfd_moving_test PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+hoverlab_test_binary(cfd_moving_validation_test LABEL validation
+  SOURCES cfd/oscillating_sphere_test.cpp cfd/coupled_sphere_test.cpp
+  LIBS hoverlab_cfd)
+target_compile_definitions(cfd_moving_validation_test PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -163,6 +163,18 @@ CfdCase LoadCfdCase(const std::string& path) {
     c.options.poisson.max_cycles = o.Integer("max_cycles", c.options.poisson.max_cycles);
     c.options.poisson.pre_sweeps = o.Integer("pre_sweeps", c.options.poisson.pre_sweeps);
     c.options.poisson.post_sweeps = o.Integer("post_sweeps", c.options.poisson.post_sweeps);
+    const std::string solver = o.String("solver", "multigrid");
+    if (solver == "multigrid") c.options.poisson.solver = PoissonSolverType::kMultigrid;
+    else if (solver == "hypre") c.options.poisson.solver = PoissonSolverType::kHypre;
+    else o.Fail("solver", "expected multigrid or hypre, found \"" + solver + "\"");
+    const std::string method = o.String("method", "flexible_cg");
+    if (method == "flexible_cg") c.options.poisson.krylov = true;
+    else if (method == "v_cycles") c.options.poisson.krylov = false;
+    else o.Fail("method", "expected flexible_cg or v_cycles, found \"" + method + "\"");
+    const std::string smoother = o.String("smoother", "lines_where_anisotropic");
+    if (smoother == "lines_where_anisotropic") c.options.poisson.line_smoothing = true;
+    else if (smoother == "points") c.options.poisson.line_smoothing = false;
+    else o.Fail("smoother", "expected lines_where_anisotropic or points, found \"" + smoother + "\"");
     o.Finish();
   }
   if (root.Has("output")) {
@@ -197,6 +209,7 @@ CfdCase LoadCfdCase(const std::string& path) {
       c.bodies.push_back(b);
     }
   }
+  if (root.Has("moth")) c.moth = ParseMothSetup(root.Object("moth"), folder);
   root.Finish();
   try {
     const Grid g = c.MakeGrid();
@@ -259,10 +272,14 @@ nlohmann::json CaseToJson(const CfdCase& c) {
   j["poisson"] = {{"divergence_tolerance", c.options.divergence_tolerance},
                   {"max_cycles", c.options.poisson.max_cycles},
                   {"pre_sweeps", c.options.poisson.pre_sweeps},
-                  {"post_sweeps", c.options.poisson.post_sweeps}};
+                  {"post_sweeps", c.options.poisson.post_sweeps},
+                  {"solver", c.options.poisson.solver == PoissonSolverType::kHypre ? "hypre" : "multigrid"},
+                  {"method", c.options.poisson.krylov ? "flexible_cg" : "v_cycles"},
+                  {"smoother", c.options.poisson.line_smoothing ? "lines_where_anisotropic" : "points"}};
   j["output"] = {{"progress_every", c.output.progress_every},
                  {"checkpoint_every", c.output.checkpoint_every},
                  {"fields_every", c.output.fields_every}};
+  if (c.moth) j["moth"] = MothSetupToJson(*c.moth);
   j["bodies"] = nlohmann::json::array();
   for (const BodySpec& b : c.bodies) {
     if (b.type == BodySpec::Type::kSphere)

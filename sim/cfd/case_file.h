@@ -11,21 +11,26 @@
 //                                "velocity_m_s": [0, 0, 0], "patch": { ... } }, ... six faces },
 //     "initial": { "type": "rest" | "uniform" (velocity_m_s) | "taylor_green" (velocity_m_s, wavenumber_1_m) },
 //     "reference": { "velocity_m_s": 1, "area_m2": 1, "moment_center_m": [0, 0, 0] },
-//     "poisson": { "divergence_tolerance": 1e-11, "max_cycles": 40, "pre_sweeps": 2, "post_sweeps": 2 },
+//     "poisson": { "divergence_tolerance": 1e-11, "max_cycles": 40, "pre_sweeps": 2, "post_sweeps": 2,
+//                  "solver": "multigrid" | "hypre", "method": "flexible_cg" | "v_cycles",
+//                  "smoother": "lines_where_anisotropic" | "points" (the last two: multigrid only) },
 //     "output": { "progress_every": 100, "checkpoint_every": 1000, "fields_every": 0 },
 //     "bodies": [ { "type": "obj", "path": "body.obj", "scale": 1, "translate_m": [0, 0, 0] }
-//                 | { "type": "sphere", "radius_m": 0.5, "center_m": [0, 0, 0], "subdivisions": 4 } ] }
+//                 | { "type": "sphere", "radius_m": 0.5, "center_m": [0, 0, 0], "subdivisions": 4 } ],
+//     "moth": { ... } (optional; sim/cfd/moth_case.h) }
 // An axis is periodic when both its faces are. Paths are relative to the case file.
 #pragma once
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "sim/cfd/boundary.h"
 #include "sim/cfd/grid.h"
 #include "sim/cfd/initial_conditions.h"
+#include "sim/cfd/moth_case.h"
 #include "sim/cfd/projection.h"
 #include "sim/model/mesh.h"
 
@@ -64,6 +69,7 @@ struct CfdCase {
   long steps = 0;
   OutputOptions output;
   std::vector<BodySpec> bodies;
+  std::optional<MothCfdSetup> moth;  // the flapping moth as moving bodies (moth_case.h)
   double reference_area_m2 = 1;  // for force coefficients
   Eigen::Vector3d moment_center_m = Eigen::Vector3d::Zero();
 

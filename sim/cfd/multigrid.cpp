@@ -1,8 +1,13 @@
 #include "sim/cfd/multigrid.h"
 
+#include <omp.h>
+
+#include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
+#include <limits>
 
 #include "core/input_error.h"
 
@@ -26,11 +31,25 @@ void SetCoefficients(const Axis& axis, std::vector<double>& width, std::vector<d
 // Threads pay off only on levels large enough to amortise a fork and a barrier.
 bool Parallel(const auto& level) { return static_cast<long>(level.n[0]) * level.n[1] * level.n[2] >= kParallelCells; }
 
+// Σ_k fn(k) (N values at once) summed in plane order, independent of the thread count.
+template <int N, typename Fn>
+std::array<double, N> PlaneSums(int nz, bool parallel, Fn fn) {
+  std::vector<std::array<double, N>> plane(nz);
+#pragma omp parallel for schedule(static) if (parallel)
+  for (int k = 0; k < nz; ++k) plane[k] = fn(k);
+  std::array<double, N> total{};
+  for (const auto& p : plane)
+    for (int m = 0; m < N; ++m) total[m] += p[m];
+  return total;
+}
+
 }  // namespace
 
 void MultigridOptions::Check() const {
   if (max_cycles < 1) throw InputError("poisson.max_cycles: expected at least 1");
   if (pre_sweeps < 1 || post_sweeps < 1) throw InputError("poisson sweeps: expected at least 1");
+  if (max_direct_cells < 0 || max_direct_cells > 2048)
+    throw InputError("poisson.max_direct_cells: expected 0..2048 (a dense inverse of that size is kept)");
 }
 
 PoissonMultigrid::PoissonMultigrid(const Grid& grid, MultigridOptions options) : options_(options) {
@@ -42,9 +61,22 @@ PoissonMultigrid::PoissonMultigrid(const Grid& grid, MultigridOptions options) :
       level.periodic[d] = axes[d].periodic();
       SetCoefficients(axes[d], level.width[d], level.cm[d], level.cp[d]);
     }
+    // Lines along bounded axis d where its strongest coupling exceeds twice the weakest across it.
+    double strongest[3], weakest[3];
+    for (int d = 0; d < 3; ++d) {
+      strongest[d] = 0;
+      weakest[d] = level.n[d] > 1 ? std::numeric_limits<double>::infinity() : 0.0;
+      for (int i = 0; i < level.n[d]; ++i) {
+        strongest[d] = std::max(strongest[d], level.cm[d][i] + level.cp[d][i]);
+        if (level.n[d] > 1) weakest[d] = std::min(weakest[d], level.cm[d][i] + level.cp[d][i]);
+      }
+    }
+    for (int d = 0; d < 3; ++d) {
+      const double across = weakest[(d + 1) % 3] + weakest[(d + 2) % 3];
+      level.lines[d] = options_.line_smoothing && !level.periodic[d] && level.n[d] > 1 && across > 0 && strongest[d] > 2 * across;
+    }
     level.phi = Array3(level.n[0], level.n[1], level.n[2]);
     level.rhs = Array3(level.n[0], level.n[1], level.n[2]);
-    level.res = Array3(level.n[0], level.n[1], level.n[2]);
     levels_.push_back(std::move(level));
     bool can[3], any = false, stuck = false;
     for (int d = 0; d < 3; ++d) {
@@ -97,6 +129,35 @@ PoissonMultigrid::PoissonMultigrid(const Grid& grid, MultigridOptions options) :
     }
     for (int d = 0; d < 3; ++d) axes[d] = coarse[d];
   }
+  // The coarsest operator as a dense matrix, cell 0 pinned to zero (the singular problem is
+  // consistent once the mean of rhs is removed, so every other equation still holds), inverted once.
+  const Level& c = levels_.back();
+  const long cells = static_cast<long>(c.n[0]) * c.n[1] * c.n[2];
+  if (cells <= options_.max_direct_cells) {
+    const int nx = c.n[0], ny = c.n[1], nz = c.n[2];
+    auto id = [&](int i, int j, int k) { return static_cast<Eigen::Index>(i + nx * (j + ny * k)); };
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(cells, cells);
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const int idx[3] = {i, j, k};
+          const Eigen::Index row = id(i, j, k);
+          for (int d = 0; d < 3; ++d)
+            for (int side = 0; side < 2; ++side) {
+              const double coef = side == 0 ? c.cm[d][idx[d]] : c.cp[d][idx[d]];
+              if (coef == 0) continue;
+              int nb[3] = {i, j, k};
+              nb[d] = (idx[d] + (side == 0 ? -1 : 1) + c.n[d]) % c.n[d];  // in range unless periodic
+              a(row, row) -= coef;
+              a(row, id(nb[0], nb[1], nb[2])) += coef;
+            }
+        }
+    a.row(0).setZero();
+    a(0, 0) = 1;
+    coarsest_inverse_ = a.partialPivLu().inverse();
+  }
+  if (options_.krylov) p_ = Array3(grid.n(0), grid.n(1), grid.n(2));
+  q_ = Array3(grid.n(0), grid.n(1), grid.n(2));
 }
 
 void PoissonMultigrid::FillPeriodicGhosts(const Level& level, Array3& a, bool single_cell_axes) const {
@@ -130,7 +191,120 @@ void PoissonMultigrid::FillPeriodicGhosts(const Level& level, Array3& a, bool si
   }
 }
 
+// The x and y periodic ghosts of plane k (what the in-plane neighbours of that plane read).
+void PoissonMultigrid::FillPlaneGhosts(const Level& level, Array3& a, int k) const {
+  const int nx = level.n[0], ny = level.n[1];
+  if (level.periodic[0] && nx > 1)
+    for (int j = 0; j < ny; ++j) {
+      a(-1, j, k) = a(nx - 1, j, k);
+      a(nx, j, k) = a(0, j, k);
+    }
+  if (level.periodic[1] && ny > 1)
+    for (int i = 0; i < nx; ++i) {
+      a(i, -1, k) = a(i, ny - 1, k);
+      a(i, ny, k) = a(i, 0, k);
+    }
+}
+
 void PoissonMultigrid::Smooth(const Level& level, Array3& phi, const Array3& rhs, int sweeps) const {
+  const bool any_lines = level.lines[0] || level.lines[1] || level.lines[2];
+  if (!any_lines) {
+    SmoothPoints(level, phi, rhs, sweeps);
+    return;
+  }
+  bool points = false;  // some coupled axis without lines still needs point sweeps
+  for (int d = 0; d < 3; ++d) points = points || (level.n[d] > 1 && !level.lines[d]);
+  for (int sweep = 0; sweep < sweeps; ++sweep) {
+    for (int d = 0; d < 3; ++d)
+      if (level.lines[d]) SmoothLines(level, phi, rhs, d);
+    if (points) SmoothPoints(level, phi, rhs, 1);
+  }
+}
+
+// Zebra line Gauss–Seidel along bounded axis D: lines of one colour (the parity of their two
+// indices across D) are solved exactly, with their neighbour lines held, then the other colour.
+// Lines along y or z are swept side by side along x (contiguous in memory).
+void PoissonMultigrid::SmoothLines(const Level& level, Array3& phi, const Array3& rhs, int d) const {
+  const int nx = level.n[0], ny = level.n[1], nz = level.n[2];
+  const std::ptrdiff_t sy = phi.stride(1), sz = phi.stride(2);
+  const double *cxm = level.cm[0].data(), *cxp = level.cp[0].data();
+  double* p = phi.data();
+  const double* b = rhs.data();
+  for (int color = 0; color < 2; ++color) {
+    FillPeriodicGhosts(level, phi);
+    if (d == 0) {
+#pragma omp parallel if (Parallel(level))
+      {
+        std::vector<double> cc(nx), ff(nx);
+#pragma omp for schedule(static)
+        for (int k = 0; k < nz; ++k)
+          for (int j = (k + color) & 1; j < ny; j += 2) {
+            const double cy0 = level.cm[1][j], cy1 = level.cp[1][j], cz0 = level.cm[2][k], cz1 = level.cp[2][k];
+            const double dyz = cy0 + cy1 + cz0 + cz1;
+            const std::ptrdiff_t row = phi.index(0, j, k);
+            for (int i = 0; i < nx; ++i) {
+              const std::ptrdiff_t c = row + i;
+              const double f = b[c] - (cy0 * p[c - sy] + cy1 * p[c + sy] + cz0 * p[c - sz] + cz1 * p[c + sz]);
+              const double diag = -(cxm[i] + cxp[i] + dyz);
+              const double den = i == 0 ? diag : diag - cxm[i] * cc[i - 1];
+              cc[i] = cxp[i] / den;
+              ff[i] = (i == 0 ? f : f - cxm[i] * ff[i - 1]) / den;
+            }
+            p[row + nx - 1] = ff[nx - 1];
+            for (int i = nx - 2; i >= 0; --i) p[row + i] = ff[i] - cc[i] * p[row + i + 1];
+          }
+      }
+      continue;
+    }
+    // Lines along d ∈ {y, z}, indexed by (i, t) with t along the other axis o.
+    const int o = d == 1 ? 2 : 1;
+    const int nd = level.n[d], no = level.n[o];
+    const std::ptrdiff_t sd = phi.stride(d), so = phi.stride(o);
+    const double *cdm = level.cm[d].data(), *cdp = level.cp[d].data();
+    const double *com = level.cm[o].data(), *cop = level.cp[o].data();
+    const bool parallel = Parallel(level);
+#pragma omp parallel if (parallel)
+    {
+      std::vector<double> cc(static_cast<std::size_t>(nd) * nx), ff(static_cast<std::size_t>(nd) * nx);
+#pragma omp for schedule(static)
+      for (int t = 0; t < no; ++t) {
+        const int i0 = (t + color) & 1;
+        const double c0 = com[t], c1 = cop[t];
+        const std::ptrdiff_t base = phi.index(0, 0, 0) + t * so;
+        for (int m = 0; m < nd; ++m) {
+          const double am = cdm[m], cm_up = cdp[m];
+          const double dd = am + cm_up + c0 + c1;
+          double* ccm = &cc[static_cast<std::size_t>(m) * nx];
+          double* ffm = &ff[static_cast<std::size_t>(m) * nx];
+          const double* ccp = m > 0 ? ccm - nx : nullptr;
+          const double* ffp = m > 0 ? ffm - nx : nullptr;
+          const std::ptrdiff_t line = base + m * sd;
+          for (int i = i0; i < nx; i += 2) {
+            const std::ptrdiff_t c = line + i;
+            const double f = b[c] - (cxm[i] * p[c - 1] + cxp[i] * p[c + 1] + c0 * p[c - so] + c1 * p[c + so]);
+            const double diag = -(cxm[i] + cxp[i] + dd);
+            const double den = m == 0 ? diag : diag - am * ccp[i];
+            ccm[i] = cm_up / den;
+            ffm[i] = (m == 0 ? f : f - am * ffp[i]) / den;
+          }
+        }
+        {
+          const std::ptrdiff_t line = base + (nd - 1) * sd;
+          const double* ffm = &ff[static_cast<std::size_t>(nd - 1) * nx];
+          for (int i = i0; i < nx; i += 2) p[line + i] = ffm[i];
+        }
+        for (int m = nd - 2; m >= 0; --m) {
+          const std::ptrdiff_t line = base + m * sd;
+          const double* ccm = &cc[static_cast<std::size_t>(m) * nx];
+          const double* ffm = &ff[static_cast<std::size_t>(m) * nx];
+          for (int i = i0; i < nx; i += 2) p[line + i] = ffm[i] - ccm[i] * p[line + i + sd];
+        }
+      }
+    }
+  }
+}
+
+void PoissonMultigrid::SmoothPoints(const Level& level, Array3& phi, const Array3& rhs, int sweeps) const {
   const int nx = level.n[0], ny = level.n[1], nz = level.n[2];
   const std::ptrdiff_t sy = phi.stride(1), sz = phi.stride(2);
   const double *cxm = level.cm[0].data(), *cxp = level.cp[0].data();
@@ -138,88 +312,186 @@ void PoissonMultigrid::Smooth(const Level& level, Array3& phi, const Array3& rhs
   const double *czm = level.cm[2].data(), *czp = level.cp[2].data();
   double* p = phi.data();
   const double* b = rhs.data();
+  const bool z_periodic = level.periodic[2] && nz > 1;
+  // Relaxes the points of one colour in plane k, then refreshes that plane's in-plane ghosts.
+  auto relax = [&](int k, int color) {
+    const double cz0 = czm[k], cz1 = czp[k];
+    for (int j = 0; j < ny; ++j) {
+      const double cy0 = cym[j], cy1 = cyp[j];
+      const double dyz = cy0 + cy1 + cz0 + cz1;
+      const std::ptrdiff_t row = phi.index(0, j, k);
+      for (int i = (j + k + color) & 1; i < nx; i += 2) {
+        const std::ptrdiff_t c = row + i;
+        const double s = cxm[i] * p[c - 1] + cxp[i] * p[c + 1] + cy0 * p[c - sy] + cy1 * p[c + sy] +
+                         cz0 * p[c - sz] + cz1 * p[c + sz];
+        p[c] = (s - b[c]) / (cxm[i] + cxp[i] + dyz);
+      }
+    }
+    FillPlaneGhosts(level, phi, k);
+  };
   for (int sweep = 0; sweep < sweeps; ++sweep) {
-    for (int color = 0; color < 2; ++color) {
-      FillPeriodicGhosts(level, phi);
-#pragma omp parallel for collapse(2) schedule(static) if (Parallel(level))
-      for (int k = 0; k < nz; ++k)
-        for (int j = 0; j < ny; ++j) {
-          const double cy0 = cym[j], cy1 = cyp[j], cz0 = czm[k], cz1 = czp[k];
-          const double dyz = cy0 + cy1 + cz0 + cz1;
-          for (int i = (j + k + color) & 1; i < nx; i += 2) {
-            const std::ptrdiff_t c = phi.index(i, j, k);
-            const double s = cxm[i] * p[c - 1] + cxp[i] * p[c + 1] + cy0 * p[c - sy] + cy1 * p[c + sy] +
-                             cz0 * p[c - sz] + cz1 * p[c + sz];
-            p[c] = (s - b[c]) / (cxm[i] + cxp[i] + dyz);
+    FillPeriodicGhosts(level, phi);
+#pragma omp parallel if (Parallel(level))
+    {
+      const int t = omp_get_thread_num(), threads = omp_get_num_threads();
+      const int k0 = static_cast<int>(static_cast<long>(nz) * t / threads);
+      const int k1 = static_cast<int>(static_cast<long>(nz) * (t + 1) / threads);
+      // Red of plane k, then black of plane k − 1 (its red neighbours above and below are final),
+      // except the slab's two edge planes, whose black points need a neighbour slab's red.
+      for (int k = k0; k < k1; ++k) {
+        relax(k, 0);
+        if (k - 1 > k0) relax(k - 1, 1);
+      }
+#pragma omp barrier
+#pragma omp single
+      if (z_periodic)
+        for (int j = 0; j < ny; ++j)
+          for (int i = 0; i < nx; ++i) {
+            phi(i, j, -1) = phi(i, j, nz - 1);
+            phi(i, j, nz) = phi(i, j, 0);
           }
-        }
+      if (k1 > k0) relax(k0, 1);
+      if (k1 - 1 > k0) relax(k1 - 1, 1);
     }
   }
 }
 
-void PoissonMultigrid::ComputeResidual(const Level& level, Array3& phi, const Array3& rhs, Array3& res) const {
+double PoissonMultigrid::ComputeResidual(const Level& level, Array3& phi, const Array3& rhs, Array3& res) const {
   const int nx = level.n[0], ny = level.n[1], nz = level.n[2];
   const std::ptrdiff_t sy = phi.stride(1), sz = phi.stride(2);
   FillPeriodicGhosts(level, phi);
   const double* p = phi.data();
   const double* b = rhs.data();
   double* r = res.data();
-#pragma omp parallel for collapse(2) schedule(static) if (Parallel(level))
+  const double *cxm = level.cm[0].data(), *cxp = level.cp[0].data();
+  double m = 0;
+#pragma omp parallel for collapse(2) schedule(static) reduction(max : m) if (Parallel(level))
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j) {
       const double cy0 = level.cm[1][j], cy1 = level.cp[1][j], cz0 = level.cm[2][k], cz1 = level.cp[2][k];
+      const std::ptrdiff_t row = phi.index(0, j, k);
       for (int i = 0; i < nx; ++i) {
-        const std::ptrdiff_t c = phi.index(i, j, k);
-        const double lp = level.cm[0][i] * (p[c - 1] - p[c]) + level.cp[0][i] * (p[c + 1] - p[c]) +
-                          cy0 * (p[c - sy] - p[c]) + cy1 * (p[c + sy] - p[c]) + cz0 * (p[c - sz] - p[c]) +
-                          cz1 * (p[c + sz] - p[c]);
+        const std::ptrdiff_t c = row + i;
+        const double lp = cxm[i] * (p[c - 1] - p[c]) + cxp[i] * (p[c + 1] - p[c]) + cy0 * (p[c - sy] - p[c]) +
+                          cy1 * (p[c + sy] - p[c]) + cz0 * (p[c - sz] - p[c]) + cz1 * (p[c + sz] - p[c]);
         r[c] = b[c] - lp;
+        m = std::max(m, std::abs(r[c]));
       }
     }
+  return m;
+}
+
+void PoissonMultigrid::RestrictResidual(const Level& f, Array3& phi, const Array3& rhs, Level& c) const {
+  const int nx = f.n[0], ny = f.n[1];
+  const std::ptrdiff_t sy = phi.stride(1), sz = phi.stride(2);
+  FillPeriodicGhosts(f, phi);
+  const double* p = phi.data();
+  const double* b = rhs.data();
+  const double *cxm = f.cm[0].data(), *cxp = f.cp[0].data(), *wx = f.width[0].data();
+  const int shift_x = f.coarsened[0] ? 1 : 0, shift_y = f.coarsened[1] ? 1 : 0, step_z = f.coarsened[2] ? 2 : 1;
+#pragma omp parallel for schedule(static) if (Parallel(f))
+  for (int K = 0; K < c.n[2]; ++K) {
+    for (int J = 0; J < c.n[1]; ++J)
+      for (int I = 0; I < c.n[0]; ++I) c.rhs(I, J, K) = c.phi(I, J, K) = 0;
+    // Σ over the children of volume × residual, in a fixed order.
+    for (int k = step_z * K; k < step_z * K + step_z; ++k)
+      for (int j = 0; j < ny; ++j) {
+        const double cy0 = f.cm[1][j], cy1 = f.cp[1][j], cz0 = f.cm[2][k], cz1 = f.cp[2][k];
+        const double wyz = f.width[1][j] * f.width[2][k];
+        const std::ptrdiff_t row = phi.index(0, j, k);
+        double* coarse_row = &c.rhs(0, j >> shift_y, K);
+        for (int i = 0; i < nx; ++i) {
+          const std::ptrdiff_t q = row + i;
+          const double lp = cxm[i] * (p[q - 1] - p[q]) + cxp[i] * (p[q + 1] - p[q]) + cy0 * (p[q - sy] - p[q]) +
+                            cy1 * (p[q + sy] - p[q]) + cz0 * (p[q - sz] - p[q]) + cz1 * (p[q + sz] - p[q]);
+          coarse_row[i >> shift_x] += wx[i] * wyz * (b[q] - lp);
+        }
+      }
+    for (int J = 0; J < c.n[1]; ++J) {
+      const double v = c.width[1][J] * c.width[2][K];
+      for (int I = 0; I < c.n[0]; ++I) c.rhs(I, J, K) /= c.width[0][I] * v;
+    }
+  }
+}
+
+void PoissonMultigrid::ProlongAndAdd(const Level& c, Level& f) const {
+  const int nx = f.n[0], ny = f.n[1], nz = f.n[2], ncx = c.n[0];
+  const int *x0 = f.c0[0].data(), *x1 = f.c1[0].data();
+  const double* wx = f.w0[0].data();
+#pragma omp parallel if (Parallel(f))
+  {
+    std::vector<double> row(ncx);  // the coarse correction interpolated in y and z, along x
+#pragma omp for schedule(static)
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j) {
+        const int y0 = f.c0[1][j], y1 = f.c1[1][j], z0 = f.c0[2][k], z1 = f.c1[2][k];
+        const double wy = f.w0[1][j], wz = f.w0[2][k];
+        const double w00 = wy * wz, w10 = (1 - wy) * wz, w01 = wy * (1 - wz), w11 = (1 - wy) * (1 - wz);
+        const double* e = c.phi.data();
+        const double *e00 = e + c.phi.index(0, y0, z0), *e10 = e + c.phi.index(0, y1, z0),
+                     *e01 = e + c.phi.index(0, y0, z1), *e11 = e + c.phi.index(0, y1, z1);
+        for (int I = 0; I < ncx; ++I) row[I] = w00 * e00[I] + w10 * e10[I] + w01 * e01[I] + w11 * e11[I];
+        double* out = &f.phi(0, j, k);
+        for (int i = 0; i < nx; ++i) out[i] += wx[i] * row[x0[i]] + (1 - wx[i]) * row[x1[i]];
+      }
+  }
 }
 
 double PoissonMultigrid::MaxAbs(const Level& level, const Array3& a) const {
   double m = 0;
 #pragma omp parallel for collapse(2) schedule(static) reduction(max : m) if (Parallel(level))
   for (int k = 0; k < level.n[2]; ++k)
-    for (int j = 0; j < level.n[1]; ++j)
-      for (int i = 0; i < level.n[0]; ++i) m = std::max(m, std::abs(a(i, j, k)));
+    for (int j = 0; j < level.n[1]; ++j) {
+      const double* row = a.data() + a.index(0, j, k);
+      for (int i = 0; i < level.n[0]; ++i) m = std::max(m, std::abs(row[i]));
+    }
   return m;
 }
 
 void PoissonMultigrid::RemoveMean(const Level& level, Array3& a) const {
-  const int nz = level.n[2];
-  std::vector<double> plane_sum(nz), plane_volume(nz);
-#pragma omp parallel for schedule(static) if (Parallel(level))
-  for (int k = 0; k < nz; ++k) {
-    double s = 0, v = 0;
-    for (int j = 0; j < level.n[1]; ++j)
+  const auto [s, v] = PlaneSums<2>(level.n[2], Parallel(level), [&](int k) {
+    double sum = 0, volume = 0;
+    for (int j = 0; j < level.n[1]; ++j) {
+      const double* row = &a(0, j, k);
       for (int i = 0; i < level.n[0]; ++i) {
         const double vol = level.width[0][i] * level.width[1][j];
-        s += vol * a(i, j, k);
-        v += vol;
+        sum += vol * row[i];
+        volume += vol;
       }
-    plane_sum[k] = s * level.width[2][k];
-    plane_volume[k] = v * level.width[2][k];
-  }
-  double s = 0, v = 0;
-  for (int k = 0; k < nz; ++k) s += plane_sum[k], v += plane_volume[k];
+    }
+    return std::array<double, 2>{sum * level.width[2][k], volume * level.width[2][k]};
+  });
   const double mean = s / v;
 #pragma omp parallel for collapse(2) schedule(static) if (Parallel(level))
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < level.n[1]; ++j)
-      for (int i = 0; i < level.n[0]; ++i) a(i, j, k) -= mean;
+  for (int k = 0; k < level.n[2]; ++k)
+    for (int j = 0; j < level.n[1]; ++j) {
+      double* row = &a(0, j, k);
+      for (int i = 0; i < level.n[0]; ++i) row[i] -= mean;
+    }
 }
 
 void PoissonMultigrid::SolveCoarsest() {
   Level& c = levels_.back();
   RemoveMean(c, c.rhs);
-  ComputeResidual(c, c.phi, c.rhs, c.res);
-  const double start = MaxAbs(c, c.res);
+  if (coarsest_inverse_.size() > 0) {
+    const int nx = c.n[0], ny = c.n[1], nz = c.n[2];
+    Eigen::VectorXd b(coarsest_inverse_.rows());
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) b[i + nx * (j + ny * k)] = c.rhs(i, j, k);
+    b[0] = 0;  // the pinned cell
+    const Eigen::VectorXd x = coarsest_inverse_ * b;
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) c.phi(i, j, k) = x[i + nx * (j + ny * k)];
+    RemoveMean(c, c.phi);
+    return;
+  }
+  Array3 res(c.n[0], c.n[1], c.n[2]);
+  const double start = ComputeResidual(c, c.phi, c.rhs, res);
   for (int done = 0; done < options_.max_coarsest_sweeps; done += 10) {
     Smooth(c, c.phi, c.rhs, 10);
-    ComputeResidual(c, c.phi, c.rhs, c.res);
-    if (MaxAbs(c, c.res) <= 1e-6 * start) break;
+    if (ComputeResidual(c, c.phi, c.rhs, res) <= 1e-6 * start) break;
   }
 }
 
@@ -231,36 +503,9 @@ void PoissonMultigrid::VCycle(int l) {
   Level& f = levels_[l];
   Level& c = levels_[l + 1];
   Smooth(f, f.phi, f.rhs, options_.pre_sweeps);
-  ComputeResidual(f, f.phi, f.rhs, f.res);
-  // Restriction: the volume-weighted mean of the children's residuals.
-  const int sx = f.coarsened[0] ? 2 : 1, sy = f.coarsened[1] ? 2 : 1, sz = f.coarsened[2] ? 2 : 1;
-#pragma omp parallel for collapse(2) schedule(static) if (Parallel(c))
-  for (int K = 0; K < c.n[2]; ++K)
-    for (int J = 0; J < c.n[1]; ++J)
-      for (int I = 0; I < c.n[0]; ++I) {
-        double s = 0;
-        for (int k = sz * K; k < sz * K + sz; ++k)
-          for (int j = sy * J; j < sy * J + sy; ++j)
-            for (int i = sx * I; i < sx * I + sx; ++i)
-              s += f.width[0][i] * f.width[1][j] * f.width[2][k] * f.res(i, j, k);
-        c.rhs(I, J, K) = s / (c.width[0][I] * c.width[1][J] * c.width[2][K]);
-        c.phi(I, J, K) = 0;
-      }
+  RestrictResidual(f, f.phi, f.rhs, c);
   VCycle(l + 1);
-  // Prolongation: trilinear between coarse centres, added to the fine iterate.
-#pragma omp parallel for collapse(2) schedule(static) if (Parallel(f))
-  for (int k = 0; k < f.n[2]; ++k)
-    for (int j = 0; j < f.n[1]; ++j)
-      for (int i = 0; i < f.n[0]; ++i) {
-        const int xs[2] = {f.c0[0][i], f.c1[0][i]}, ys[2] = {f.c0[1][j], f.c1[1][j]}, zs[2] = {f.c0[2][k], f.c1[2][k]};
-        const double wx[2] = {f.w0[0][i], 1 - f.w0[0][i]}, wy[2] = {f.w0[1][j], 1 - f.w0[1][j]},
-                     wz[2] = {f.w0[2][k], 1 - f.w0[2][k]};
-        double e = 0;
-        for (int c2 = 0; c2 < 2; ++c2)
-          for (int c1 = 0; c1 < 2; ++c1)
-            for (int c0 = 0; c0 < 2; ++c0) e += wx[c0] * wy[c1] * wz[c2] * c.phi(xs[c0], ys[c1], zs[c2]);
-        f.phi(i, j, k) += e;
-      }
+  ProlongAndAdd(c, f);
   Smooth(f, f.phi, f.rhs, options_.post_sweeps);
 }
 
@@ -270,27 +515,127 @@ void PoissonMultigrid::Residual(const Array3& rhs, Array3& phi, Array3* residual
 }
 
 PoissonSummary PoissonMultigrid::Solve(Array3& rhs, Array3* phi, double tolerance) {
-  Level& f = levels_[0];
+  const Level& f = levels_[0];
   assert(rhs.n(0) == f.n[0] && rhs.n(1) == f.n[1] && rhs.n(2) == f.n[2]);
   RemoveMean(f, rhs);
+  PoissonSummary summary = options_.krylov && levels() > 1 ? SolveByKrylov(rhs, phi, tolerance)
+                                                           : SolveByCycles(rhs, phi, tolerance);
+  RemoveMean(f, *phi);
+  FillPeriodicGhosts(f, *phi, true);
+  return summary;
+}
+
+PoissonSummary PoissonMultigrid::SolveByCycles(Array3& rhs, Array3* phi, double tolerance) {
+  Level& f = levels_[0];
   // The finest level works on the caller's arrays (no copies of the two largest fields).
   std::swap(f.rhs, rhs);
   std::swap(f.phi, *phi);
   PoissonSummary summary;
-  ComputeResidual(f, f.phi, f.rhs, f.res);
-  summary.initial_residual = summary.residual = MaxAbs(f, f.res);
+  summary.initial_residual = summary.residual = ComputeResidual(f, f.phi, f.rhs, q_);
   summary.cycles = 0;
   while (summary.residual > tolerance && summary.cycles < options_.max_cycles && std::isfinite(summary.residual)) {
     VCycle(0);
-    ComputeResidual(f, f.phi, f.rhs, f.res);
-    summary.residual = MaxAbs(f, f.res);
+    summary.residual = ComputeResidual(f, f.phi, f.rhs, q_);
     ++summary.cycles;
   }
   summary.converged = summary.residual <= tolerance;
-  RemoveMean(f, f.phi);
-  FillPeriodicGhosts(f, f.phi, true);
   std::swap(f.rhs, rhs);
   std::swap(f.phi, *phi);
+  return summary;
+}
+
+// Flexible preconditioned conjugate gradients with one V-cycle z = M r per iteration, in the
+// inner product weighted by cell volume (L is symmetric in it). With q = L p:
+//   α = ⟨z, r⟩ / ⟨p, q⟩,  x += α p,  r −= α q,
+//   β = ⟨z_new, r_new − r_old⟩ / ⟨z_old, r_old⟩ = −α ⟨z_new, q⟩ / ⟨z_old, r_old⟩,  p = z_new + β p.
+// The Polak–Ribière β keeps the iteration convergent though the cycle is not exactly symmetric.
+PoissonSummary PoissonMultigrid::SolveByKrylov(Array3& rhs, Array3* phi, double tolerance) {
+  Level& f = levels_[0];
+  const int nx = f.n[0], ny = f.n[1], nz = f.n[2];
+  const bool parallel = Parallel(f);
+  Array3& x = *phi;
+  Array3& r = f.rhs;  // the cycle's right-hand side
+  Array3& z = f.phi;  // and its solution
+  auto vol = [&](int i, int j, int k) { return f.width[0][i] * f.width[1][j] * f.width[2][k]; };
+  PoissonSummary summary;
+  summary.initial_residual = summary.residual = ComputeResidual(f, x, rhs, r);
+  summary.cycles = 0;
+  while (summary.residual > tolerance && summary.cycles < options_.max_cycles && std::isfinite(summary.residual)) {
+    // A (re)start: p = z; later iterations build on it. The recursive residual drifts from the
+    // true one by rounding, so the loop ends only on the true residual.
+    double rho_old = 0, alpha = 0;
+    bool first = true;
+    double recursive = summary.residual;
+    while (recursive > 0.5 * tolerance && summary.cycles < options_.max_cycles && std::isfinite(recursive)) {
+      z.Fill(0);
+      VCycle(0);
+      const auto [rho, zq] = PlaneSums<2>(nz, parallel, [&](int k) {
+        double a = 0, b = 0;
+        for (int j = 0; j < ny; ++j)
+          for (int i = 0; i < nx; ++i) {
+            const double v = vol(i, j, k);
+            a += v * z(i, j, k) * r(i, j, k);
+            b += v * z(i, j, k) * q_(i, j, k);
+          }
+        return std::array<double, 2>{a, b};
+      });
+      const double beta = first ? 0.0 : -alpha * zq / rho_old;
+#pragma omp parallel for collapse(2) schedule(static) if (parallel)
+      for (int k = 0; k < nz; ++k)
+        for (int j = 0; j < ny; ++j) {
+          double* pr = &p_(0, j, k);
+          const double* zr = &z(0, j, k);
+          for (int i = 0; i < nx; ++i) pr[i] = zr[i] + beta * pr[i];
+        }
+      // q = L p (a residual with a zero right-hand side, negated) and ⟨p, q⟩.
+      FillPeriodicGhosts(f, p_);
+      const std::ptrdiff_t sy = p_.stride(1), sz = p_.stride(2);
+      const double *cxm = f.cm[0].data(), *cxp = f.cp[0].data();
+      const auto [pq] = PlaneSums<1>(nz, parallel, [&](int k) {
+        double s = 0;
+        const double* pp = p_.data();
+        for (int j = 0; j < ny; ++j) {
+          const double cy0 = f.cm[1][j], cy1 = f.cp[1][j], cz0 = f.cm[2][k], cz1 = f.cp[2][k];
+          const double vyz = f.width[1][j] * f.width[2][k];
+          const std::ptrdiff_t row = p_.index(0, j, k);
+          double* qr = &q_(0, j, k);
+          for (int i = 0; i < nx; ++i) {
+            const std::ptrdiff_t c = row + i;
+            const double lp = cxm[i] * (pp[c - 1] - pp[c]) + cxp[i] * (pp[c + 1] - pp[c]) +
+                              cy0 * (pp[c - sy] - pp[c]) + cy1 * (pp[c + sy] - pp[c]) + cz0 * (pp[c - sz] - pp[c]) +
+                              cz1 * (pp[c + sz] - pp[c]);
+            qr[i] = lp;
+            s += f.width[0][i] * vyz * pp[c] * lp;
+          }
+        }
+        return std::array<double, 1>{s};
+      });
+      if (!(pq < 0) || !(rho < 0)) {  // L is negative semidefinite: a breakdown (or NaN)
+        recursive = std::numeric_limits<double>::quiet_NaN();
+        break;
+      }
+      alpha = rho / pq;
+      rho_old = rho;
+      first = false;
+      double m = 0;
+#pragma omp parallel for collapse(2) schedule(static) reduction(max : m) if (parallel)
+      for (int k = 0; k < nz; ++k)
+        for (int j = 0; j < ny; ++j) {
+          double *xr = &x(0, j, k), *rr = &r(0, j, k);
+          const double *pr = &p_(0, j, k), *qr = &q_(0, j, k);
+          for (int i = 0; i < nx; ++i) {
+            xr[i] += alpha * pr[i];
+            rr[i] -= alpha * qr[i];
+            m = std::max(m, std::abs(rr[i]));
+          }
+        }
+      recursive = m;
+      ++summary.cycles;
+    }
+    summary.residual = ComputeResidual(f, x, rhs, r);
+    if (!std::isfinite(recursive)) break;
+  }
+  summary.converged = summary.residual <= tolerance;
   return summary;
 }
 

@@ -6,49 +6,51 @@
 // and periodicity on periodic axes. It is exactly D·G, the divergence of the gradient used by the
 // projection, so the divergence left after projecting is dt times the residual here.
 //
-// Cycle: V(pre, post) with red-black Gauss–Seidel (OpenMP over planes), restriction by volume-
-// weighted averaging of the residual, prolongation by linear interpolation between coarse centres
-// in each direction (cell-centred multigrid: m_R + m_P = 3 > 2, Wesseling 1992 §5.3), coarse
-// operators rediscretised on the coarse faces (every other fine face). An axis is coarsened while
-// its cell count is even and at least 4; coarsening stops when some axis of more than one cell
-// cannot be halved (grids of m·2^k cells, m ≤ 5, coarsen deepest). The problem is singular (only
-// Neumann or periodic conditions): the volume-weighted mean of rhs is removed, and of φ after.
-// Reductions are summed plane by plane in a fixed order, so results do not depend on the thread
-// count (bitwise-identical restarts).
+// Cycle: V(pre, post) with red-black Gauss–Seidel, restriction by volume-weighted averaging of the
+// residual, prolongation by linear interpolation between coarse centres in each direction
+// (cell-centred multigrid: m_R + m_P = 3 > 2, Wesseling 1992 §5.3), coarse operators
+// rediscretised on the coarse faces (every other fine face). An axis is coarsened while its cell
+// count is even and at least 4; coarsening stops when some axis of more than one cell cannot be
+// halved (grids of m·2^k cells, m ≤ 5, coarsen deepest). A small coarsest level is solved exactly
+// (dense LU); a larger one by Gauss–Seidel sweeps. Where a level's cells are strongly anisotropic
+// (a coupling along axis d more than twice the weakest couplings across it, as in the corners of a
+// focused grid, where a fine band in x crosses the wide far-field cells in y), point smoothing
+// cannot damp the error that is smooth along d and rough across: such levels relax whole lines
+// along every bounded axis that needs it (zebra line Gauss–Seidel, the Thomas algorithm per line;
+// alternating lines, Trottenberg et al. 2001 §5.1), which restores the rate of the cycle. The problem is singular (only Neumann or
+// periodic conditions): the volume-weighted mean of rhs is removed, and of φ after.
+//
+// By default the cycles precondition flexible conjugate gradients (poisson_solver.h): on grids
+// stretched across axes (a cell of the fine band in x that is wide in y) the cycle's rate drops
+// to 0.8–0.9, and the Krylov outer loop removes the slowest modes that remain.
+//
+// Speed (memory traffic is the cost): one red-black sweep is a single pass over memory (the black
+// points of plane k − 1 are relaxed right after the red points of plane k; OpenMP threads own
+// slabs of planes and finish their two edge planes after a barrier, which gives exactly the
+// values of the two-pass sweep); the residual is restricted as it is computed (never stored);
+// prolongation interpolates a coarse row once per fine row. Reductions are summed plane by plane in
+// a fixed order, so results do not depend on the thread count (bitwise-identical restarts).
 #pragma once
 
-#include <limits>
+#include <Eigen/Core>
 #include <vector>
 
 #include "sim/cfd/array3.h"
 #include "sim/cfd/grid.h"
+#include "sim/cfd/poisson_solver.h"
 
 namespace hoverlab::cfd {
 
-struct MultigridOptions {
-  int max_cycles = 40;
-  int pre_sweeps = 2, post_sweeps = 2;
-  int max_coarsest_sweeps = 2000;
-  void Check() const;
-};
-
-struct PoissonSummary {
-  int cycles = -1;  // -1: Solve was not called
-  double initial_residual = std::numeric_limits<double>::quiet_NaN();  // max |rhs − Lφ|, 1/s (for φ in m²/s)
-  double residual = std::numeric_limits<double>::quiet_NaN();
-  bool converged = false;
-};
-
-class PoissonMultigrid {
+class PoissonMultigrid : public PoissonSolver {
  public:
   explicit PoissonMultigrid(const Grid& grid, MultigridOptions options = {});
 
-  // Solves Lφ = rhs to max |rhs − Lφ| ≤ TOLERANCE. RHS is cell-sized; its mean is removed in place.
-  // PHI holds the first guess (a warm start) and receives the solution.
-  PoissonSummary Solve(Array3& rhs, Array3* phi, double tolerance);
+  PoissonSummary Solve(Array3& rhs, Array3* phi, double tolerance) override;
+  const char* name() const override { return "multigrid"; }
 
   int levels() const { return static_cast<int>(levels_.size()); }
   int level_cells(int level, int d) const { return levels_[level].n[d]; }
+  bool coarsest_is_direct() const { return coarsest_inverse_.size() > 0; }
   // rhs − Lφ on the finest level, for tests.
   void Residual(const Array3& rhs, Array3& phi, Array3* residual) const;
 
@@ -57,23 +59,36 @@ class PoissonMultigrid {
     int n[3] = {0, 0, 0};
     bool periodic[3] = {false, false, false};
     bool coarsened[3] = {false, false, false};  // relative to the finer level
+    // Relax whole lines along these axes (zebra line Gauss–Seidel) where cells are anisotropic.
+    bool lines[3] = {false, false, false};
     std::vector<double> width[3], cm[3], cp[3];  // coefficients to the lower and upper neighbour
     // Prolongation from the next coarser level into this one: fine cell i takes
     // w0·e(c0) + (1 − w0)·e(c1) along each axis.
     std::vector<int> c0[3], c1[3];
     std::vector<double> w0[3];
-    Array3 phi, rhs, res;
+    Array3 phi, rhs;
   };
   void FillPeriodicGhosts(const Level& level, Array3& a, bool single_cell_axes = false) const;
+  void FillPlaneGhosts(const Level& level, Array3& a, int k) const;
   void Smooth(const Level& level, Array3& phi, const Array3& rhs, int sweeps) const;
-  void ComputeResidual(const Level& level, Array3& phi, const Array3& rhs, Array3& res) const;
+  void SmoothPoints(const Level& level, Array3& phi, const Array3& rhs, int sweeps) const;
+  void SmoothLines(const Level& level, Array3& phi, const Array3& rhs, int d) const;
+  // res = rhs − Lφ; returns max |res|.
+  double ComputeResidual(const Level& level, Array3& phi, const Array3& rhs, Array3& res) const;
+  // The coarse right-hand side from the fine residual, and a zero coarse guess.
+  void RestrictResidual(const Level& f, Array3& phi, const Array3& rhs, Level& c) const;
+  void ProlongAndAdd(const Level& c, Level& f) const;
   double MaxAbs(const Level& level, const Array3& a) const;
   void RemoveMean(const Level& level, Array3& a) const;
   void VCycle(int l);
   void SolveCoarsest();
+  PoissonSummary SolveByCycles(Array3& rhs, Array3* phi, double tolerance);
+  PoissonSummary SolveByKrylov(Array3& rhs, Array3* phi, double tolerance);
 
   MultigridOptions options_;
   std::vector<Level> levels_;
+  Eigen::MatrixXd coarsest_inverse_;  // of the coarsest operator with cell 0 pinned; empty: sweeps
+  Array3 p_, q_;  // search direction and L p (flexible CG); q_ is the residual of plain cycles
 };
 
 }  // namespace hoverlab::cfd

@@ -4,16 +4,19 @@
 #pragma once
 
 #include <limits>
+#include <memory>
 
 #include "sim/cfd/array3.h"
 #include "sim/cfd/boundary.h"
 #include "sim/cfd/flow_state.h"
 #include "sim/cfd/grid.h"
 #include "sim/cfd/multigrid.h"
+#include "sim/cfd/poisson_solver.h"
 
 namespace hoverlab::cfd {
 
 class GhostCells;
+class ImmersedBoundary;
 
 struct CfdOptions {
   double density_kg_m3 = 1;
@@ -22,6 +25,10 @@ struct CfdOptions {
   // The velocity scale of the flow: the relative divergence is max |∇·u| h_min / U.
   double reference_velocity_m_s = 1;
   double divergence_tolerance = 1e-11;  // relative, as above; sets the Poisson tolerance
+  // Pressure-increment form (projection.cpp): the predictor carries the old pressure gradient and
+  // the projection adds an increment, so the no-slip error the projection leaves on immersed
+  // walls is O(dt δφ) and vanishes in a steady state. false: the non-incremental form.
+  bool incremental_pressure = true;
   MultigridOptions poisson;
   // Throws InputError for values out of range, including a time step beyond the stability limit
   // of explicit (Adams–Bashforth 2) diffusion, ν dt Σ_d 4/h_d² ≤ 1.
@@ -46,6 +53,8 @@ class FlowSolver {
 
   // Stationary immersed bodies (not owned; must outlive the solver), or nullptr.
   void SetGhostCells(const GhostCells* ghost_cells) { ghost_cells_ = ghost_cells; }
+  // Moving immersed bodies (not owned; immersed_boundary.h says when they are called), or nullptr.
+  void SetMovingBoundary(const ImmersedBoundary* moving) { moving_ = moving; }
   const Grid& grid() const { return grid_; }
   const Boundaries& boundaries() const { return bc_; }
   const CfdOptions& options() const { return options_; }
@@ -60,14 +69,16 @@ class FlowSolver {
   StepStats Step();
 
  private:
-  StepStats ProjectAndMeasure(double t_s, double dt_s);
+  // INCREMENTAL: u* already carries −dt ∇φⁿ; solve for the increment δφ and add it to φ.
+  StepStats ProjectAndMeasure(double t_s, double dt_s, bool incremental = false);
   Grid grid_;
   Boundaries bc_;
   CfdOptions options_;
-  PoissonMultigrid poisson_;
+  std::unique_ptr<PoissonSolver> poisson_;
   FlowState state_;
-  Array3 explicit_[3], rhs_;
+  Array3 explicit_[3], rhs_, dphi_;
   const GhostCells* ghost_cells_ = nullptr;
+  const ImmersedBoundary* moving_ = nullptr;
 };
 
 }  // namespace hoverlab::cfd

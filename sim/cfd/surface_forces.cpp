@@ -41,12 +41,12 @@ SurfaceForces ComputeSurfaceForces(const Grid& grid, const FlowState& state, con
       const double area = 0.5 * cross.norm();
       if (area == 0) continue;
       const Eigen::Vector3d n = cross.normalized(), xs = (a + b + c) / 3;
-      const double h = LocalCellSize(grid, xs), d1 = 1.5 * h, d2 = 3 * h;
-      const Eigen::Vector3d x1 = xs + d1 * n, x2 = xs + d2 * n;
+      const double h = LocalCellSize(grid, xs), d1 = 1.5 * h, d2 = 3 * h, d3 = 4.5 * h;
+      const Eigen::Vector3d x1 = xs + d1 * n, x2 = xs + d2 * n, x3 = xs + d3 * n;
       const double p1 = density_kg_m3 * Interpolate(TrilinearStencil(locations[3], x1), state.phi);
       const double p2 = density_kg_m3 * Interpolate(TrilinearStencil(locations[3], x2), state.phi);
       const double pw = (d2 * d2 * p1 - d1 * d1 * p2) / (d2 * d2 - d1 * d1);
-      const Eigen::Vector3d dudn = (d2 * d2 * velocity(x1) - d1 * d1 * velocity(x2)) / (d1 * d2 * (d2 - d1));
+      const Eigen::Vector3d dudn = (18 * velocity(x1) - 9 * velocity(x2) + 2 * velocity(x3)) / (9 * h);
       const Eigen::Vector3d shear = mu * (dudn - dudn.dot(n) * n);
       const Eigen::Vector3d fp = -pw * n * area, f = fp + shear * area;
       out.pressure_force_N += fp;

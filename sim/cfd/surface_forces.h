@@ -1,11 +1,16 @@
 // Force and moment of the fluid on stationary bodies by integrating pressure and shear over their
-// triangulated surfaces. At each triangle centroid x_s with outward normal n, two probes at
-// d₁ = 1.5 h and d₂ = 3 h along n (h the local cell size) sample p and u by trilinear
-// interpolation. The wall pressure is the quadratic through both with ∂p/∂n = 0 at the wall (a
-// stationary wall; Mittal et al. 2008 use the same Neumann condition),
+// triangulated surfaces. At each triangle centroid x_s with outward normal n, probes at
+// d_m = 1.5 m h (m = 1, 2, 3; h the local cell size, so the nearest probe's trilinear stencil
+// reaches at most the first layer of ghost points) along n sample p and u by trilinear
+// interpolation. The wall pressure is the quadratic through the first two with ∂p/∂n = 0 at the
+// wall (a stationary wall; Mittal et al. 2008 use the same Neumann condition),
 //   p_w = (d₂² p₁ − d₁² p₂)/(d₂² − d₁²),
-// and the wall shear the slope at the wall of the quadratic through u(0) = 0, u₁, u₂,
-//   ∂u/∂n = (d₂² u₁ − d₁² u₂)/(d₁ d₂ (d₂ − d₁)),  tangential part only.
+// and the wall shear the slope at the wall of the cubic through u(0) = 0, u₁, u₂, u₃,
+//   ∂u/∂n = (18 u₁ − 9 u₂ + 2 u₃)/(9 h),  tangential part only.
+// The cubic, not a quadratic: at h = D/20 and Re 100 the boundary layer is about two cells thick,
+// and the quadratic's slope falls with the probe distance (C_D 1.049, 1.022, 0.996 for probe pairs
+// at (1, 2), (1.5, 3), (2, 4) h on the sphere case), while the cubic's moves by 0.6 % (1.070,
+// 1.064) and agrees with a control-volume momentum balance of the same field (1.05–1.065).
 // Traction on the body: −p_w n + μ (∂u/∂n)_t.
 #pragma once
 

@@ -90,6 +90,8 @@ PerturbationSpec ReadPerturbation(const JsonObject& p) {
 
 }  // namespace
 
+ControllerSettings ReadControllerSettings(const JsonObject& controller) { return ReadController(controller); }
+
 FlightRunOptions Scenario::RunOptions() const {
   FlightRunOptions options;
   options.duration_wingbeats = duration_wingbeats;

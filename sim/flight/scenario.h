@@ -16,6 +16,7 @@
 #include <optional>
 #include <string>
 
+#include "core/json_reader.h"
 #include "sim/flight/aero_derivatives.h"
 #include "sim/flight/controller.h"
 #include "sim/flight/flight_run.h"
@@ -60,6 +61,9 @@ struct Scenario {
 
 // Throws InputError naming the file and the key.
 Scenario LoadScenario(const std::string& path);
+// The "controller" object of a scenario (type, and for neurosensory the four normalised gains and
+// latencies), also read by the CFD's moth cases; throws InputError naming the key.
+ControllerSettings ReadControllerSettings(const JsonObject& controller);
 // The effective scenario, as written next to every output.
 nlohmann::ordered_json ScenarioToJson(const Scenario& scenario);
 

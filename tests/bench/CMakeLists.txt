@@ -16,6 +16,7 @@ hoverlab_target_defaults(sweep_bench)
 # hoverlab_cfd: time per step and per cell-step, its split, and memory per cell.
 add_executable(cfd_bench cfd_bench.cpp)
 target_link_libraries(cfd_bench PRIVATE hoverlab_cfd benchmark::benchmark)
+target_compile_definitions(cfd_bench PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 hoverlab_target_defaults(cfd_bench)
 
 add_executable(periodic_bench periodic_bench.cpp)
@@ -28,3 +29,9 @@ add_executable(fit_bench fit_bench.cpp)
 target_link_libraries(fit_bench PRIVATE hoverlab_fitting benchmark::benchmark)
 target_compile_definitions(fit_bench PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 hoverlab_target_defaults(fit_bench)
+
+# The flying moth in the CFD (issue 8): wall time per wingbeat of the fixed-body hover case.
+add_executable(moth_hover_bench moth_hover_bench.cpp)
+target_link_libraries(moth_hover_bench PRIVATE hoverlab_cfd benchmark::benchmark)
+target_compile_definitions(moth_hover_bench PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+hoverlab_target_defaults(moth_hover_bench)

@@ -7,7 +7,9 @@
 #include "sim/cfd/body_meshes.h"
 #include "sim/cfd/closest_point.h"
 #include "sim/cfd/ghost_cells.h"
+#include "sim/cfd/initial_conditions.h"
 #include "sim/cfd/location_grid.h"
+#include "sim/cfd/projection.h"
 #include "sim/cfd/ray_parity.h"
 #include "sim/model/mesh.h"
 
@@ -92,6 +94,41 @@ TEST(ImmersedBoundaryTest, GhostValuesExtendALinearWallProfileExactly) {
         const bool ghost = x > 0.3 - 0.0625;
         EXPECT_NEAR(vel[1](i, j, k), ghost ? shear * (x - 0.3) : 0.0, 1e-12) << i << " " << j << " " << k;
       }
+}
+
+// The divergence bound with everything that perturbs a projection at once: a stretched
+// grid of anisotropic cells, an immersed sphere whose ghost velocities are set on u*, inflow on
+// five faces and a convective outflow. After every step max |∇·u| h_min / U < 1e-10 (the default
+// Poisson tolerance asks for 1e-11).
+TEST(ImmersedBoundaryTest, FlowPastASphereIsDivergenceFreeAfterEveryProjection) {
+  Grid g;
+  for (int d = 0; d < 3; ++d) {
+    AxisSpec spec{d == 0 ? -2.0 : -1.5, d == 0 ? 4.0 : 1.5, d == 0 ? 32 : 24, false, {}};
+    spec.stretching.type = Stretching::Type::kFocused;
+    spec.stretching.fine_min_m = -0.6;
+    spec.stretching.fine_max_m = 0.6;
+    spec.stretching.fine_cells = 12;
+    g.axis[d] = Axis(spec, "axis");
+  }
+  Boundaries bc;
+  for (int f = 0; f < 6; ++f) {
+    bc.face[f].type = f == 1 ? BoundaryType::kOutflow : BoundaryType::kInflow;
+    bc.face[f].velocity_m_s = Eigen::Vector3d(1, 0, 0);
+  }
+  CfdOptions options;
+  options.kinematic_viscosity_m2_s = 0.01;
+  options.dt_s = 0.02;
+  options.Check(g);
+  const GhostCells ghosts(g, {Icosphere(Eigen::Vector3d::Zero(), 0.5, 3)});
+  FlowSolver solver(g, bc, options);
+  solver.SetGhostCells(&ghosts);
+  SetUniformVelocity(g, Eigen::Vector3d(1, 0, 0), &solver.state());
+  EXPECT_LT(solver.Project().max_divergence, 1e-10);
+  for (int s = 0; s < 5; ++s) {
+    const StepStats stats = solver.Step();
+    ASSERT_TRUE(stats.finite && stats.poisson_converged) << "step " << s;
+    EXPECT_LT(stats.max_divergence, 1e-10) << "step " << s;
+  }
 }
 
 }  // namespace

@@ -1,9 +1,13 @@
 #include "sim/cfd/multigrid.h"
 
+#include <omp.h>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <random>
 
 namespace hoverlab::cfd {
 namespace {
@@ -40,7 +44,9 @@ Result SolveManufactured(int n, bool periodic, double beta = 1.0) {
         exact(i, j, k) = f;
         rhs(i, j, k) = -3 * m * m * f;
       }
-  PoissonMultigrid mg(g);
+  MultigridOptions options;
+  options.krylov = false;  // the rates below are those of plain V(2,2) cycles
+  PoissonMultigrid mg(g, options);
   Result r;
   r.summary = mg.Solve(rhs, &phi, 1e-10);
   // Compare after removing the mean of the exact field (φ is defined up to a constant).
@@ -87,6 +93,111 @@ TEST(MultigridTest, PeriodicSolutionConvergesAtSecondOrder) {
   EXPECT_LT(RatePerCycle(b.summary), 0.35) << b.summary.cycles << " cycles";
   const Result u = SolveManufactured(32, true, 0);
   EXPECT_LT(RatePerCycle(u.summary), 0.125) << u.summary.cycles << " cycles";
+}
+
+// A focused grid like the sphere case's: a fine band of cubes crossed by far-field cells up to
+// ~18 times wider, the anisotropy where point smoothing stalls.
+Grid FocusedBox() {
+  Grid g;
+  const int cells[3] = {40, 24, 24};
+  for (int d = 0; d < 3; ++d) {
+    AxisSpec spec{d == 0 ? -5.0 : -4.0, d == 0 ? 11.0 : 4.0, cells[d], false, {}};
+    spec.stretching.type = Stretching::Type::kFocused;
+    spec.stretching.fine_min_m = -0.5;
+    spec.stretching.fine_max_m = 0.5;
+    spec.stretching.fine_cells = 12;
+    g.axis[d] = Axis(spec, "axis");
+  }
+  return g;
+}
+
+Array3 RandomField(const Grid& g, unsigned seed) {
+  Array3 a(g.n(0), g.n(1), g.n(2));
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int k = 0; k < g.n(2); ++k)
+    for (int j = 0; j < g.n(1); ++j)
+      for (int i = 0; i < g.n(0); ++i) a(i, j, k) = u(rng);
+  return a;
+}
+
+// There the flexible-CG loop converges with either smoother (points, or lines where cells are
+// anisotropic): a rough right-hand side of size 1 to 1e-5 within 60 iterations, with a reported
+// residual that is the true one; line smoothing needs less than half the iterations of point
+// smoothing, and fewer than plain V(2,2) cycles (measured 14, 38 and 35).
+TEST(MultigridTest, FlexibleCgConvergesOnAFocusedAnisotropicGrid) {
+  const Grid g = FocusedBox();
+  int cg_cycles = 0;
+  for (const bool lines : {false, true}) {
+    MultigridOptions options;
+    options.max_cycles = 60;
+    options.line_smoothing = lines;
+    PoissonMultigrid mg(g, options);
+    ASSERT_TRUE(mg.coarsest_is_direct());
+    Array3 rhs = RandomField(g, 7), phi(g.n(0), g.n(1), g.n(2));
+    const PoissonSummary s = mg.Solve(rhs, &phi, 1e-5);
+    std::printf("focused grid, flexible CG, %s: %d iterations\n", lines ? "lines" : "points", s.cycles);
+    EXPECT_TRUE(s.converged) << "lines " << lines << ": " << s.cycles << " iterations, residual " << s.residual;
+    Array3 res;
+    mg.Residual(rhs, phi, &res);
+    double m = 0;
+    for (int k = 0; k < g.n(2); ++k)
+      for (int j = 0; j < g.n(1); ++j)
+        for (int i = 0; i < g.n(0); ++i) m = std::max(m, std::abs(res(i, j, k)));
+    EXPECT_LE(m, 1e-5);
+    EXPECT_NEAR(m, s.residual, 1e-12);
+    if (lines) {
+      EXPECT_LT(2 * s.cycles, cg_cycles);
+      cg_cycles = s.cycles;
+    } else {
+      cg_cycles = s.cycles;
+    }
+  }
+  MultigridOptions plain;
+  plain.krylov = false;
+  plain.max_cycles = 60;
+  PoissonMultigrid mg(g, plain);
+  Array3 rhs = RandomField(g, 7), phi(g.n(0), g.n(1), g.n(2));
+  const PoissonSummary s = mg.Solve(rhs, &phi, 1e-5);
+  std::printf("focused grid, plain V(2,2): %d cycles, residual %.2e\n", s.cycles, s.residual);
+  EXPECT_GT(s.cycles, cg_cycles);
+}
+
+// Flexible CG and plain cycles solve the same problem: from the same right-hand side both reach
+// the same φ to the tolerance (|Δφ| ≤ |L⁻¹| · 2 tol; on this unit box |L⁻¹| < 1/(3π²) < 0.04).
+TEST(MultigridTest, KrylovAndPlainCyclesAgree) {
+  const Grid g = StretchedBox(32, false, 0.5);
+  Array3 phi[2];
+  for (int m = 0; m < 2; ++m) {
+    MultigridOptions options;
+    options.krylov = m == 0;
+    PoissonMultigrid mg(g, options);
+    Array3 rhs = RandomField(g, 3);
+    phi[m] = Array3(32, 32, 32);
+    ASSERT_TRUE(mg.Solve(rhs, &phi[m], 1e-9).converged);
+  }
+  double d = 0;
+  for (std::size_t i = 0; i < phi[0].values().size(); ++i) d = std::max(d, std::abs(phi[0].values()[i] - phi[1].values()[i]));
+  EXPECT_LT(d, 0.04 * 2e-9);
+}
+
+// A warm start from the solution takes no iteration; the result does not depend on the number of
+// threads (the one-pass red-black sweep and plane-ordered sums), bit for bit.
+TEST(MultigridTest, WarmStartAndThreadCountIndependence) {
+  const Grid g = StretchedBox(64, true, 0.5);
+  Array3 out[2];
+  const int threads[2] = {1, 2};
+  for (int m = 0; m < 2; ++m) {
+    omp_set_num_threads(threads[m]);
+    PoissonMultigrid mg(g);
+    Array3 rhs = RandomField(g, 5);
+    out[m] = Array3(64, 64, 64);
+    ASSERT_TRUE(mg.Solve(rhs, &out[m], 1e-9).converged);
+    Array3 again = out[m];
+    EXPECT_EQ(mg.Solve(rhs, &again, 1e-9).cycles, 0);
+  }
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_EQ(out[0].values(), out[1].values());
 }
 
 }  // namespace

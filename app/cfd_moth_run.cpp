@@ -1,0 +1,153 @@
+#include "app/cfd_moth_run.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+#include <sstream>
+#include <vector>
+
+#include "core/atomic_output.h"
+#include "core/csv_writer.h"
+#include "sim/cfd/moth_flow.h"
+#include "sim/cfd/vtk_output.h"
+
+namespace hoverlab::app {
+namespace {
+
+constexpr int kDivergedStatus = 3;
+constexpr double kDeg = 180 / std::numbers::pi;
+
+std::string Padded(long step) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06ld", step);
+  return name;
+}
+
+}  // namespace
+
+int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir) {
+  const MothModel model = LoadMothModel(c.moth->model_path);
+  const cfd::Grid grid = c.MakeGrid();
+  cfd::MothFlow flow(grid, c.boundaries, c.options, model, *c.moth);
+  cfd::SetInitialCondition(c, grid, &flow.solver().state());
+  flow.Start();
+  std::filesystem::create_directories(out_dir);
+  const std::filesystem::path dir(out_dir);
+  WriteFileAtomically((dir / "case.json").string(), cfd::CaseToJson(c).dump(2) + "\n");
+  const double period = model.period_s, dt = c.options.dt_s;
+  const double steps_per_wingbeat = period / dt;
+  std::printf(
+      "cfd %s: %d x %d x %d cells (%ld), dt %.4g s (%.1f steps per wingbeat), steps 0..%ld, moth %s (%s), "
+      "wings %.2f cells thick\n",
+      c.name.c_str(), grid.n(0), grid.n(1), grid.n(2), grid.cells(), dt, steps_per_wingbeat, steps, model.name.c_str(),
+      c.moth->motion == cfd::MothCfdSetup::Motion::kFixed ? "body held fixed" : "free", c.moth->wing_thickness_cells);
+
+  AtomicOutputGroup outputs;
+  std::ostream& csv = outputs.Open((dir / "forces.csv").string());
+  WriteCsvHeader(csv, {"t_s",
+                       "Fx_N",
+                       "Fz_N",
+                       "Fx_body_N",
+                       "Fz_body_N",
+                       "Fx_wings_N",
+                       "Fz_wings_N",
+                       "pitch_moment_wings_Nm",
+                       "pitch_moment_body_Nm",
+                       "hinge_x_m",
+                       "hinge_z_m",
+                       "body_pitch_deg",
+                       "stroke_plane_deg",
+                       "control_torque_Nm",
+                       "cfl",
+                       "poisson_cycles",
+                       "max_divergence_rel",
+                       "ghost_points",
+                       "fresh_points",
+                       "Fz_walls_on_fluid_N",
+                       "Pz_fluid_Ns"});
+  auto write_fields = [&](long step) {
+    WriteFileAtomically((dir / ("fields_" + Padded(step) + ".vtk")).string(),
+                        cfd::VtkRectilinearGrid(grid, flow.solver().state(), c.options.density_kg_m3,
+                                                flow.bodies().CellSolidFlags(), "hoverlab cfd " + c.name));
+  };
+  std::string outcome = "completed";
+  std::vector<double> fz;
+  int unconverged = 0;
+  const auto start = std::chrono::steady_clock::now();
+  while (flow.solver().state().step < steps) {
+    const cfd::MothStepRecord r = flow.Step();
+    const long step = r.flow.step;
+    if (!r.flow.finite || !r.force_N.allFinite()) {
+      outcome = "diverged";
+      std::printf("step %ld t %.6g s: the flow is no longer finite (CFL %.3g); stopped\n", step, r.time_s, r.flow.cfl);
+      break;
+    }
+    if (!r.flow.poisson_converged) ++unconverged;
+    fz.push_back(r.force_N.z());
+    const Eigen::Vector3d wings = r.parts[cfd::kMothLeftWing].force_N + r.parts[cfd::kMothRightWing].force_N;
+    const Eigen::Vector3d body = r.parts[cfd::kMothBody].force_N;
+    const cfd::MothPlacement& p = r.placement_now;
+    WriteCsvRow(csv, {r.time_s,
+                      r.force_N.x(),
+                      r.force_N.z(),
+                      body.x(),
+                      body.z(),
+                      wings.x(),
+                      wings.z(),
+                      r.loads.wing_moment_Nm,
+                      r.loads.body_moment_Nm,
+                      p.hinge_m.x(),
+                      p.hinge_m.z(),
+                      p.body_pitch_rad * kDeg,
+                      p.stroke_plane_rad * kDeg,
+                      r.control_torque_Nm,
+                      r.flow.cfl,
+                      static_cast<double>(r.flow.poisson_cycles),
+                      r.flow.max_divergence,
+                      static_cast<double>(r.placement.ghosts),
+                      static_cast<double>(r.placement.fresh),
+                      r.wall_force_on_fluid_N.z(),
+                      r.fluid_momentum_Ns.z()});
+    if (step % c.output.progress_every == 0 || step == steps)
+      std::printf("step %ld t/T %.3f CFL %.3f Poisson %d%s Fz/W %.3f theta_b %.2f deg beta %.2f deg\n", step,
+                  r.time_s / period, r.flow.cfl, r.flow.poisson_cycles,
+                  r.flow.poisson_converged ? "" : " (not converged)", r.force_N.z() / flow.weight_N(),
+                  p.body_pitch_rad * kDeg, p.stroke_plane_rad * kDeg);
+    if (c.output.fields_every > 0 && step % c.output.fields_every == 0) write_fields(step);
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (outcome == "completed") write_fields(flow.solver().state().step);
+  // Cycle means of F_z over whole wingbeats: the last one, and all but the first (start-up).
+  const long per_beat = std::lround(steps_per_wingbeat);
+  const long beats = static_cast<long>(fz.size()) / per_beat;
+  auto mean_over = [&](long first_beat, long last_beat) {
+    double sum = 0;
+    for (long n = first_beat * per_beat; n < last_beat * per_beat; ++n) sum += fz[n];
+    return sum / static_cast<double>((last_beat - first_beat) * per_beat);
+  };
+  std::ostringstream summary;
+  summary << "{\n  \"outcome\": \"" << outcome << "\",\n  \"step\": " << flow.solver().state().step
+          << ",\n  \"time_s\": " << FormatNumber(flow.solver().time_s()) << ",\n  \"wingbeats_completed\": " << beats
+          << ",\n  \"weight_N\": " << FormatNumber(flow.weight_N());
+  if (beats >= 1 && std::abs(steps_per_wingbeat - static_cast<double>(per_beat)) < 1e-6) {
+    summary << ",\n  \"last_wingbeat_mean_Fz_over_weight\": "
+            << FormatNumber(mean_over(beats - 1, beats) / flow.weight_N());
+    if (beats >= 2)
+      summary << ",\n  \"mean_Fz_over_weight_after_first_wingbeat\": "
+              << FormatNumber(mean_over(1, beats) / flow.weight_N());
+  }
+  const double per_step = fz.empty() ? 0.0 : seconds / static_cast<double>(fz.size());
+  summary << ",\n  \"seconds_per_step\": " << FormatNumber(per_step)
+          << ",\n  \"seconds_per_wingbeat\": " << FormatNumber(per_step * steps_per_wingbeat)
+          << ",\n  \"steps_with_unconverged_poisson\": " << unconverged << "\n}\n";
+  outputs.Open((dir / "summary.json").string()) << summary.str();
+  outputs.Commit();
+  std::printf("%s at step %ld (t/T %.3f), %.3g s per wingbeat; wrote %s/forces.csv, summary.json\n", outcome.c_str(),
+              flow.solver().state().step, flow.solver().time_s() / period, per_step * steps_per_wingbeat,
+              out_dir.c_str());
+  return outcome == "completed" ? 0 : kDivergedStatus;
+}
+
+}  // namespace hoverlab::app

@@ -1,0 +1,67 @@
+#include "sim/cfd/moth_case.h"
+
+#include "sim/flight/scenario.h"
+
+namespace hoverlab::cfd {
+
+MothCfdSetup ParseMothSetup(const JsonObject& o, const std::filesystem::path& folder) {
+  MothCfdSetup s;
+  s.model_path = (folder / o.String("model")).lexically_normal().string();
+  if (o.Has("hinge_m")) s.hinge_m = o.Vector3("hinge_m");
+  const std::string motion = o.String("motion", "fixed");
+  if (motion == "fixed")
+    s.motion = MothCfdSetup::Motion::kFixed;
+  else if (motion == "free")
+    s.motion = MothCfdSetup::Motion::kFree;
+  else
+    o.Fail("motion", "expected fixed or free, found \"" + motion + "\"");
+  if (o.Has("controller")) {
+    if (s.motion == MothCfdSetup::Motion::kFixed) o.Fail("controller", "a body held fixed has no controller");
+    s.controller = ReadControllerSettings(o.Object("controller"));
+  } else if (s.motion == MothCfdSetup::Motion::kFree) {
+    o.Fail("controller", "a free moth needs a controller (open_loop, idealised or neurosensory)");
+  }
+  s.initial_tilt_deg = o.Number("initial_tilt_deg", 0.0);
+  if (!(std::abs(s.initial_tilt_deg) <= 45)) o.Fail("initial_tilt_deg", "expected a tilt in [-45, 45] degrees");
+  s.wing_thickness_cells = o.Number("wing_thickness_cells", s.wing_thickness_cells);
+  if (!(s.wing_thickness_cells >= 2 && s.wing_thickness_cells <= 8))
+    o.Fail("wing_thickness_cells", "expected 2..8 cells (each side of a plate needs its own ghost layer)");
+  if (o.Has("mesh")) {
+    const JsonObject m = o.Object("mesh");
+    s.mesh.body_stations = m.Integer("body_stations", s.mesh.body_stations);
+    s.mesh.body_ring = m.Integer("body_ring", s.mesh.body_ring);
+    s.mesh.wing_stations = m.Integer("wing_stations", s.mesh.wing_stations);
+    if (s.mesh.body_stations < 4) m.Fail("body_stations", "expected at least 4");
+    if (s.mesh.body_ring < 4) m.Fail("body_ring", "expected at least 4");
+    if (s.mesh.wing_stations < 2) m.Fail("wing_stations", "expected at least 2");
+    m.Finish();
+  }
+  o.Finish();
+  return s;
+}
+
+nlohmann::json MothSetupToJson(const MothCfdSetup& s) {
+  nlohmann::json j;
+  j["model"] = std::filesystem::absolute(s.model_path).lexically_normal().string();
+  j["hinge_m"] = {s.hinge_m.x(), s.hinge_m.y(), s.hinge_m.z()};
+  j["motion"] = s.motion == MothCfdSetup::Motion::kFixed ? "fixed" : "free";
+  if (s.motion == MothCfdSetup::Motion::kFree) {
+    nlohmann::json c;
+    c["type"] = ControllerTypeName(s.controller.type);
+    if (s.controller.type == ControllerType::kNeurosensory) {
+      c["G_C_star"] = s.controller.G_C_star;
+      c["G_V_star"] = s.controller.G_V_star;
+      c["t_C_star"] = s.controller.t_C_star;
+      c["t_V_star"] = s.controller.t_V_star;
+    }
+    j["controller"] = c;
+  }
+  j["initial_tilt_deg"] = s.initial_tilt_deg;
+  j["wing_thickness_cells"] = s.wing_thickness_cells;
+  j["mesh"] = {{"body_stations", s.mesh.body_stations},
+               {"body_ring", s.mesh.body_ring},
+               {"wing_stations", s.mesh.wing_stations}};
+  return j;
+}
+
+}  // namespace hoverlab::cfd

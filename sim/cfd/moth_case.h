@@ -1,0 +1,44 @@
+// The "moth" section of a CFD case (case_file.h): the flapping moth of sim/model as moving
+// immersed bodies, with its body held fixed or free in the longitudinal plane under a controller.
+//   "moth": { "model": "../moth/manduca_trimmed.json",     the moth model, relative to the case
+//             "hinge_m": [0, 0, 0],                          initial hinge position, lab
+//             "motion": "fixed" | "free",                    body held, or 3DoF (x, z, pitch) coupled
+//             "controller": { "type": "open_loop" | "idealised" | "neurosensory",
+//                             "G_C_star", "G_V_star", "t_C_star", "t_V_star" },   free only
+//             "initial_tilt_deg": 0,                         pitch-up of body and wings at t = 0
+//             "wing_thickness_cells": 2,                     plate thickness in finest cells (≥ 2)
+//             "mesh": { "body_stations": 40, "body_ring": 24, "wing_stations": 40 } }
+// The time step should resolve the wingbeat (the study: 700 steps per wingbeat at 128³).
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/json_reader.h"
+#include "sim/cfd/grid.h"
+#include "sim/cfd/moth_bodies.h"
+#include "sim/flight/controller.h"
+
+namespace hoverlab::cfd {
+
+struct MothCfdSetup {
+  enum class Motion { kFixed, kFree };
+  std::string model_path;  // resolved against the case file's folder
+  Eigen::Vector3d hinge_m = Eigen::Vector3d::Zero();
+  Motion motion = Motion::kFixed;
+  ControllerSettings controller;  // free motion only
+  double initial_tilt_deg = 0;
+  double wing_thickness_cells = 2;
+  MothMeshOptions mesh;  // wing_thickness_m is set from the grid (WingThickness)
+
+  // The wings' thickness on GRID: wing_thickness_cells times the finest spacing.
+  double WingThickness(const Grid& grid) const { return wing_thickness_cells * grid.min_width(); }
+};
+
+// Throws InputError naming the key (paths relative to FOLDER).
+MothCfdSetup ParseMothSetup(const JsonObject& moth, const std::filesystem::path& folder);
+nlohmann::json MothSetupToJson(const MothCfdSetup& setup);
+
+}  // namespace hoverlab::cfd

@@ -1,0 +1,101 @@
+#include "sim/cfd/moth_flow.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "sim/cfd/momentum_balance.h"
+#include "sim/cfd/moving_surface_forces.h"
+#include "sim/model/mass_properties.h"
+
+namespace hoverlab::cfd {
+
+CfdOptions ForMovingBodies(CfdOptions options) {
+  options.incremental_pressure = false;
+  return options;
+}
+
+MothFlow::MothFlow(const Grid& grid, const Boundaries& bc, const CfdOptions& options, const MothModel& model,
+                   const MothCfdSetup& setup)
+    : model_(model), setup_(setup), solver_(grid, bc, ForMovingBodies(options)) {
+  MothMeshOptions mesh = setup.mesh;
+  mesh.wing_thickness_m = setup.WingThickness(grid);
+  bodies_ = std::make_unique<MovingGhostCells>(grid, MakeMothParts(model, mesh));
+  solver_.SetMovingBoundary(bodies_.get());
+  const double tilt = setup.initial_tilt_deg * std::numbers::pi / 180;
+  if (setup.motion == MothCfdSetup::Motion::kFree) {
+    flight_ =
+        std::make_unique<CoupledMothFlight>(MakeCfdFlightModel(model, ComputeMassProperties(model)), setup.controller,
+                                            tilt, Eigen::Vector2d(setup.hinge_m.x(), setup.hinge_m.z()), options.dt_s);
+    placement_ = PlacementOf(flight_->state(), flight_->Evaluate(loads_).derivative);
+  } else {
+    placement_.hinge_m = setup.hinge_m;
+    placement_.body_pitch_rad = model.body_pitch_rad + tilt;
+    placement_.stroke_plane_rad = model.stroke_plane_rad + tilt;
+  }
+}
+
+MothPlacement MothFlow::PlacementOf(const FlightState<double>& y, const FlightState<double>& dy) const {
+  MothPlacement p;
+  p.hinge_m = Eigen::Vector3d(y[kHingeX], setup_.hinge_m.y(), y[kHingeZ]);
+  p.hinge_velocity_m_s = Eigen::Vector2d(y[kHingeXRate], y[kHingeZRate]);
+  p.hinge_acceleration_m_s2 = Eigen::Vector2d(dy[kHingeXRate], dy[kHingeZRate]);
+  p.body_pitch_rad = y[kBodyPitch];
+  p.body_pitch_rate_rad_s = y[kBodyPitchRate];
+  p.body_pitch_acceleration_rad_s2 = dy[kBodyPitchRate];
+  p.stroke_plane_rad = y[kStrokePlane];
+  p.stroke_plane_rate_rad_s = y[kStrokePlaneRate];
+  p.stroke_plane_acceleration_rad_s2 = dy[kStrokePlaneRate];
+  return p;
+}
+
+StepStats MothFlow::Start() {
+  const PlacementStats placement = bodies_->Place(MothPartMotions(model_, placement_, solver_.time_s()), nullptr);
+  const StepStats stats = solver_.Project();
+  const MothStepRecord record = Measure(stats, placement);
+  loads_ = record.loads;
+  return stats;
+}
+
+MothStepRecord MothFlow::Step() {
+  const double t_next = solver_.time_s() + solver_.options().dt_s;
+  double control_torque = 0;
+  if (flight_) {
+    flight_->Step(loads_);
+    const FlightDynamics<double> dynamics = flight_->Evaluate(loads_);
+    placement_ = PlacementOf(flight_->state(), dynamics.derivative);
+    control_torque = flight_->ControlTorque(dynamics, loads_);
+  }
+  const PlacementStats placement = bodies_->Place(MothPartMotions(model_, placement_, t_next), &solver_.state());
+  const StepStats flow = solver_.Step();
+  MothStepRecord record = Measure(flow, placement);
+  record.control_torque_Nm = control_torque;
+  loads_ = record.loads;
+  return record;
+}
+
+MothStepRecord MothFlow::Measure(const StepStats& flow, const PlacementStats& placement) {
+  MothStepRecord r;
+  r.flow = flow;
+  r.placement = placement;
+  r.time_s = solver_.time_s();
+  r.placement_now = placement_;
+  const CfdOptions& o = solver_.options();
+  const std::vector<SurfaceForces> parts =
+      ComputeMovingSurfaceForces(solver_.grid(), solver_.state(), bodies_->surfaces_in_lab(), bodies_->motions(),
+                                 o.density_kg_m3, o.kinematic_viscosity_m2_s, placement_.hinge_m);
+  for (int k = 0; k < 3; ++k) {
+    r.parts[k] = parts[k];
+    r.force_N += parts[k].force_N;
+  }
+  r.loads.force_in_lab_N = Eigen::Vector2d(r.force_N.x(), r.force_N.z());
+  // Nose-up pitch turns x towards z: a rotation about −y.
+  r.loads.body_moment_Nm = -parts[kMothBody].moment_Nm.y();
+  r.loads.wing_moment_Nm = -(parts[kMothLeftWing].moment_Nm.y() + parts[kMothRightWing].moment_Nm.y());
+  r.wall_force_on_fluid_N =
+      WallPressureForceOnFluid(solver_.grid(), solver_.boundaries(), solver_.state(), o.density_kg_m3);
+  const std::vector<std::uint8_t>* solid[3] = {&bodies_->solid(0), &bodies_->solid(1), &bodies_->solid(2)};
+  r.fluid_momentum_Ns = FluidMomentum(solver_.grid(), solver_.state(), solid, o.density_kg_m3);
+  return r;
+}
+
+}  // namespace hoverlab::cfd

@@ -1,0 +1,74 @@
+// The flying moth in the flow: the time loop that couples the flow solver (projection.h), the
+// moving immersed parts (moving_body.h, moth_bodies.h) and, for a free moth, the two-body flight
+// dynamics with its controller (rigid_body_coupling.h). One step from tⁿ to tⁿ⁺¹:
+//   1. free moth: the flight state advances under the fluid loads of tⁿ (explicit coupling);
+//   2. body, stroke plane and wings are placed at tⁿ⁺¹ (wings by the prescribed kinematics
+//      relative to the stroke plane), fresh points are filled;
+//   3. the flow takes its step with the parts' velocities on the ghost points;
+//   4. the loads of tⁿ⁺¹ are integrated over the parts' surfaces (moving_surface_forces.h), with
+//      moments about the hinge.
+// A fixed moth holds body and stroke plane at the hover posture (plus the initial tilt).
+#pragma once
+
+#include <memory>
+
+#include "sim/cfd/moth_case.h"
+#include "sim/cfd/moving_body.h"
+#include "sim/cfd/projection.h"
+#include "sim/cfd/rigid_body_coupling.h"
+#include "sim/cfd/surface_forces.h"
+#include "sim/model/moth_model.h"
+
+namespace hoverlab::cfd {
+
+// Moving bodies use the non-incremental projection (CfdOptions::incremental_pressure = false).
+// The incremental form carries φⁿ of the old placement into the predictor at points that change
+// side (a fresh point would need a pressure as well as a velocity); with it the fixed-body hover
+// case diverged within 40 steps (measured), and the oscillating sphere's force was noisier.
+CfdOptions ForMovingBodies(CfdOptions options);
+
+struct MothStepRecord {
+  StepStats flow;
+  PlacementStats placement;
+  double time_s = 0;
+  SurfaceForces parts[3];                             // body, left wing, right wing; lab frame, moments about the hinge
+  Eigen::Vector3d force_N = Eigen::Vector3d::Zero();  // all parts
+  HingeLoads loads;                                   // what the flight dynamics receive
+  MothPlacement placement_now;
+  double control_torque_Nm = 0;  // T_C (free moth), 0 when fixed
+  // For the control-volume check of the loads (momentum_balance.h): the walls' pressure force on
+  // the fluid and the momentum of the fluid outside the parts.
+  Eigen::Vector3d wall_force_on_fluid_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d fluid_momentum_Ns = Eigen::Vector3d::Zero();
+};
+
+class MothFlow {
+ public:
+  // Not owned: MODEL must outlive this object.
+  MothFlow(const Grid& grid, const Boundaries& bc, const CfdOptions& options, const MothModel& model,
+           const MothCfdSetup& setup);
+
+  // Places the moth at t = 0 and projects the current (initial) field.
+  StepStats Start();
+  MothStepRecord Step();
+
+  FlowSolver& solver() { return solver_; }
+  const FlowSolver& solver() const { return solver_; }
+  const MovingGhostCells& bodies() const { return *bodies_; }
+  const MothPlacement& placement() const { return placement_; }
+  double weight_N() const { return model_.total_mass_kg * model_.gravity_m_s2; }
+
+ private:
+  MothPlacement PlacementOf(const FlightState<double>& y, const FlightState<double>& derivative) const;
+  MothStepRecord Measure(const StepStats& flow, const PlacementStats& placement);
+
+  const MothModel& model_;
+  MothCfdSetup setup_;
+  FlowSolver solver_;
+  std::unique_ptr<MovingGhostCells> bodies_;
+  std::unique_ptr<CoupledMothFlight> flight_;
+  MothPlacement placement_;
+  HingeLoads loads_;
+};
+
+}  // namespace hoverlab::cfd

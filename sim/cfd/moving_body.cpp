@@ -1,0 +1,201 @@
+#include "sim/cfd/moving_body.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+#include "sim/cfd/ray_parity.h"
+
+namespace hoverlab::cfd {
+namespace {
+
+// Index arithmetic of an Array3 of G's size, without allocating one.
+struct Shape {
+  explicit Shape(const LocationGrid& g) : n{g.n(0), g.n(1), g.n(2)}, s1(n[0] + 2), s2(s1 * (n[1] + 2)) {}
+  std::ptrdiff_t Index(int i, int j, int k) const { return (i + 1) + s1 * (j + 1) + s2 * (k + 1); }
+  std::ptrdiff_t Stride(int d) const { return d == 0 ? 1 : d == 1 ? s1 : s2; }
+  int n[3];
+  std::ptrdiff_t s1, s2;
+};
+
+// The local spacing of G's points at (i, j, k): the cube root of the product of the three
+// centred spacings (an axis of one point contributes the others' mean).
+double LocalSpacing(const LocationGrid& g, const int idx[3]) {
+  double product = 1, known = 0;
+  int count = 0;
+  double h[3] = {0, 0, 0};
+  for (int d = 0; d < 3; ++d) {
+    const auto& c = g.coord[d];
+    if (c.size() < 2) continue;
+    const int i = idx[d];
+    const int lo = std::max(i - 1, 0), hi = std::min(i + 1, static_cast<int>(c.size()) - 1);
+    h[d] = (c[hi] - c[lo]) / (hi - lo);
+    known += h[d];
+    ++count;
+  }
+  for (int d = 0; d < 3; ++d) product *= h[d] > 0 ? h[d] : known / count;
+  return std::cbrt(product);
+}
+
+}  // namespace
+
+MovingGhostCells::MovingGhostCells(const Grid& grid, std::vector<TriangleMesh> parts)
+    : grid_(grid), parts_(std::move(parts)) {
+  assert(parts_.size() < 127);
+  for (const TriangleMesh& m : parts_) trees_.emplace_back(m);
+  surfaces_in_lab_ = parts_;
+  motions_.assign(parts_.size(), RigidMotion{});
+  for (int c = 0; c < 3; ++c) {
+    Location loc{LocationGrid(grid, c), {}, {}, {}, {}, {}, {}};
+    const Shape shape(loc.points);
+    const std::size_t size = static_cast<std::size_t>(shape.s2) * (shape.n[2] + 2);
+    loc.solid.assign(size, 0);
+    loc.owner.assign(size, -1);
+    location_.push_back(std::move(loc));
+  }
+}
+
+PlacementStats MovingGhostCells::Place(const std::vector<RigidMotion>& motions, FlowState* state) {
+  assert(motions.size() == parts_.size());
+  motions_ = motions;
+  for (std::size_t k = 0; k < parts_.size(); ++k) {
+    surfaces_in_lab_[k].name = parts_[k].name;
+    for (std::size_t v = 0; v < parts_[k].vertices.size(); ++v)
+      surfaces_in_lab_[k].vertices[v] = motions_[k].ToLab(parts_[k].vertices[v]);
+  }
+  PlacementStats stats;
+  for (int c = 0; c < 3; ++c) PlaceLocation(c, state, &stats);
+  return stats;
+}
+
+void MovingGhostCells::PlaceLocation(int c, FlowState* state, PlacementStats* stats) {
+  Location& loc = location_[c];
+  const LocationGrid& g = loc.points;
+  const Shape shape(g);
+  const std::vector<std::uint8_t> was_solid = loc.solid;
+  std::fill(loc.owner.begin(), loc.owner.end(), -1);
+  for (int k = static_cast<int>(parts_.size()) - 1; k >= 0; --k) {
+    const std::vector<std::uint8_t> inside = TagInside(g, {surfaces_in_lab_[k]});
+    for (std::size_t p = 0; p < inside.size(); ++p)
+      if (inside[p]) loc.owner[p] = static_cast<std::int8_t>(k);  // the lowest-numbered part wins
+  }
+  for (std::size_t p = 0; p < loc.owner.size(); ++p) loc.solid[p] = loc.owner[p] >= 0;
+
+  auto nearest_in = [&](int part, const Eigen::Vector3d& x) {
+    const RigidMotion& m = motions_[part];
+    NearestPoint q = trees_[part].Nearest(m.ToPart(x));
+    q.point = m.ToLab(q.point);
+    return q;
+  };
+  auto stencil = [&](const Eigen::Vector3d& x, std::ptrdiff_t* nodes, double* weights) {
+    const Stencil s = TrilinearStencil(g, x);
+    for (int m = 0; m < 8; ++m) {
+      nodes[m] = shape.Index(s.node[m][0], s.node[m][1], s.node[m][2]);
+      weights[m] = s.weight[m];
+    }
+  };
+
+  loc.deep.clear();
+  loc.deep_velocity.clear();
+  loc.ghosts.clear();
+  loc.fresh.clear();
+  std::vector<Fresh> fresh;
+  for (int k = 0; k < g.n(2); ++k)
+    for (int j = 0; j < g.n(1); ++j)
+      for (int i = 0; i < g.n(0); ++i) {
+        const std::ptrdiff_t p = shape.Index(i, j, k);
+        const int idx[3] = {i, j, k};
+        const Eigen::Vector3d x = g.Point(i, j, k);
+        if (!loc.solid[p]) {
+          if (!was_solid[p] || state == nullptr) continue;
+          // Fresh: on the normal from the nearest surface point of any part.
+          NearestPoint best;
+          best.distance_m = std::numeric_limits<double>::infinity();
+          int best_part = 0;
+          for (int part = 0; part < part_count(); ++part) {
+            const NearestPoint q = nearest_in(part, x);
+            if (q.distance_m < best.distance_m) best = q, best_part = part;
+          }
+          const RigidMotion& m = motions_[best_part];
+          const Eigen::Vector3d n = m.rotation * trees_[best_part].Normal(best.triangle);
+          const double h = LocalSpacing(g, idx);
+          Fresh f;
+          f.index = p;
+          f.wall_velocity = m.PointVelocity(best.point)[c];
+          f.lambda = best.distance_m / (best.distance_m + h);
+          stencil(best.point + (best.distance_m + h) * n, f.nodes, f.weights);
+          fresh.push_back(f);
+          loc.fresh.push_back(p);
+          continue;
+        }
+        if (!was_solid[p]) ++stats->dead;
+        ++stats->solid;
+        bool ghost = false;
+        for (int d = 0; d < 3 && !ghost; ++d)
+          for (int side = -1; side <= 1 && !ghost; side += 2) {
+            const int q = idx[d] + side;
+            if (q < 0 || q >= g.n(d)) continue;
+            ghost = !loc.solid[p + side * shape.Stride(d)];
+          }
+        const RigidMotion& m = motions_[loc.owner[p]];
+        if (!ghost) {
+          loc.deep.push_back(p);
+          loc.deep_velocity.push_back(m.PointVelocity(x)[c]);
+          continue;
+        }
+        const NearestPoint bi = nearest_in(loc.owner[p], x);
+        Ghost gh;
+        gh.index = p;
+        gh.wall_velocity = m.PointVelocity(bi.point)[c];
+        stencil(2 * bi.point - x, gh.nodes, gh.weights);
+        loc.ghosts.push_back(gh);
+      }
+  stats->ghosts += static_cast<long>(loc.ghosts.size());
+  stats->fresh += static_cast<long>(fresh.size());
+  if (state == nullptr || fresh.empty()) return;
+  // u_F = u_w + λ (u_P − u_w): the point's own weight at P moved to the left side, other fresh
+  // points in the stencil resolved by a few fixed-point sweeps.
+  double* v = state->vel[c].data();
+  for (int sweep = 0; sweep < 3; ++sweep)
+    for (const Fresh& f : fresh) {
+      double others = 0, self = 0;
+      for (int m = 0; m < 8; ++m) {
+        if (f.nodes[m] == f.index)
+          self += f.weights[m];
+        else
+          others += f.weights[m] * v[f.nodes[m]];
+      }
+      v[f.index] = ((1 - f.lambda) * f.wall_velocity + f.lambda * others) / (1 - f.lambda * self);
+    }
+}
+
+void MovingGhostCells::AdjustHistory(const Array3 explicit_now[3], Array3 explicit_prev[3]) const {
+  for (int c = 0; c < 3; ++c)
+    for (std::ptrdiff_t p : location_[c].fresh) explicit_prev[c].data()[p] = explicit_now[c].data()[p];
+}
+
+void MovingGhostCells::ImposeVelocity(Array3 vel[3]) const {
+  for (int c = 0; c < 3; ++c) {
+    const Location& loc = location_[c];
+    double* v = vel[c].data();
+    for (std::size_t q = 0; q < loc.deep.size(); ++q) v[loc.deep[q]] = loc.deep_velocity[q];
+    for (int sweep = 0; sweep < 4; ++sweep)
+      for (const Ghost& gh : loc.ghosts) {
+        double others = 0, self = 0;
+        for (int m = 0; m < 8; ++m) {
+          if (gh.nodes[m] == gh.index)
+            self += gh.weights[m];
+          else
+            others += gh.weights[m] * v[gh.nodes[m]];
+        }
+        v[gh.index] = (2 * gh.wall_velocity - others) / (1 + self);
+      }
+  }
+}
+
+std::vector<std::uint8_t> MovingGhostCells::CellSolidFlags() const {
+  return TagInside(LocationGrid(grid_, 3), surfaces_in_lab_);
+}
+
+}  // namespace hoverlab::cfd

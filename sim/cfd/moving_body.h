@@ -1,0 +1,100 @@
+// Moving rigid immersed bodies by the sharp-interface ghost-cell method (Mittal et al. 2008,
+// J Comput Phys 227:4825, §2.2–2.4), extending ghost_cells.h from bodies at rest to parts that
+// are re-placed every step by a rigid motion (rigid_motion.h). For each velocity component the
+// points of that component are tagged inside each part by ray parity (ray_parity.h); a point inside
+// some part with a fluid neighbour along an axis is a ghost point GP. Its body intercept BI is the
+// nearest point of the surface of the part it is in (triangle_bvh.h), the image point IP = 2 BI − GP
+// lies in the fluid, and the ghost value makes the linear profile through GP and IP meet the wall
+// velocity at BI:
+//   u_GP = 2 u_wall(BI) − u_IP,   u_wall(x) = v_o + ω × (x − o) of that part at tⁿ⁺¹,
+// with u_IP trilinear in the eight points around IP (ghost neighbours by fixed-point sweeps, points
+// deeper inside a part holding that part's rigid velocity, set first).
+//
+// When a part moves a point can change side:
+// - fresh point (inside at tⁿ, fluid at tⁿ⁺¹): its tⁿ value was a ghost or solid value, not the
+//   fluid's. It is replaced by the value on the normal through the point, linear between the wall
+//   velocity at its nearest surface point BI (distance d) and the flow at P = BI + (d + h) n one
+//   cell farther out (n the outward normal, h the local cell size):
+//     u_F = u_wall(BI) + (u_P − u_wall(BI)) d/(d + h),
+//   the fresh-cell interpolation of Mittal et al. (2008, §2.4), and its Adams–Bashforth history is
+//   dropped (one forward-Euler step there, immersed_boundary.h);
+// - dead point (fluid at tⁿ, inside at tⁿ⁺¹): it simply becomes a ghost or solid point whose value
+//   is imposed; its history is never read again.
+// A part moves less than a cell per step (CFL < 1), so no point jumps from deep inside to the fluid.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "sim/cfd/flow_state.h"
+#include "sim/cfd/grid.h"
+#include "sim/cfd/immersed_boundary.h"
+#include "sim/cfd/location_grid.h"
+#include "sim/cfd/rigid_motion.h"
+#include "sim/cfd/triangle_bvh.h"
+#include "sim/model/mesh.h"
+
+namespace hoverlab::cfd {
+
+// Point counts of one placement, summed over the three velocity components.
+struct PlacementStats {
+  long solid = 0, ghosts = 0, fresh = 0, dead = 0;
+};
+
+class MovingGhostCells : public ImmersedBoundary {
+ public:
+  // PARTS: closed, outward-oriented surfaces, each in its own frame (the frame its motion places).
+  MovingGhostCells(const Grid& grid, std::vector<TriangleMesh> parts);
+
+  // Places every part by its motion at the coming time level tⁿ⁺¹ (one motion per part) and
+  // rebuilds the ghost points. STATE (at tⁿ; nullptr on the first placement) receives the fresh-
+  // point values described above.
+  PlacementStats Place(const std::vector<RigidMotion>& motions, FlowState* state);
+
+  void AdjustHistory(const Array3 explicit_now[3], Array3 explicit_prev[3]) const override;
+  void ImposeVelocity(Array3 vel[3]) const override;
+
+  int part_count() const { return static_cast<int>(parts_.size()); }
+  const std::vector<TriangleMesh>& surfaces_in_lab() const { return surfaces_in_lab_; }
+  const std::vector<RigidMotion>& motions() const { return motions_; }
+  // Solid flags of the cell centres at the current placement (for field output), indexed like
+  // FlowState::phi.
+  std::vector<std::uint8_t> CellSolidFlags() const;
+  // Solid flags of velocity component C's points, indexed like its Array3.
+  const std::vector<std::uint8_t>& solid(int c) const { return location_[c].solid; }
+  long ghost_count(int c) const { return static_cast<long>(location_[c].ghosts.size()); }
+
+ private:
+  struct Ghost {
+    std::ptrdiff_t index = 0;
+    double wall_velocity = 0;  // component c of u_wall(BI)
+    std::ptrdiff_t nodes[8] = {};
+    double weights[8] = {};
+  };
+  struct Fresh {
+    std::ptrdiff_t index = 0;
+    double wall_velocity = 0;
+    double lambda = 0;  // d/(d + h)
+    std::ptrdiff_t nodes[8] = {};
+    double weights[8] = {};
+  };
+  struct Location {
+    LocationGrid points;
+    std::vector<std::uint8_t> solid;   // 1 inside some part
+    std::vector<std::int8_t> owner;    // the part a solid point belongs to (first containing it), −1 fluid
+    std::vector<std::ptrdiff_t> deep;  // solid points that are not ghosts
+    std::vector<double> deep_velocity;
+    std::vector<Ghost> ghosts;
+    std::vector<std::ptrdiff_t> fresh;
+  };
+  void PlaceLocation(int c, FlowState* state, PlacementStats* stats);
+
+  Grid grid_;
+  std::vector<TriangleMesh> parts_;
+  std::vector<TriangleBvh> trees_;  // in the part frames
+  std::vector<TriangleMesh> surfaces_in_lab_;
+  std::vector<RigidMotion> motions_;
+  std::vector<Location> location_;
+};
+
+}  // namespace hoverlab::cfd

@@ -1,0 +1,101 @@
+#include "sim/cfd/triangle_bvh.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "sim/cfd/closest_point.h"
+
+namespace hoverlab::cfd {
+namespace {
+
+constexpr int kLeafTriangles = 4;
+
+double BoxDistanceSquared(const Eigen::Vector3d& x, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  return (lo - x).cwiseMax(x - hi).cwiseMax(0.0).squaredNorm();
+}
+
+}  // namespace
+
+TriangleBvh::TriangleBvh(const TriangleMesh& mesh) {
+  const int n = static_cast<int>(mesh.triangles.size());
+  for (const Eigen::Vector3i& t : mesh.triangles) {
+    a_.push_back(mesh.vertices[t[0]]);
+    b_.push_back(mesh.vertices[t[1]]);
+    c_.push_back(mesh.vertices[t[2]]);
+    centroid_.push_back((a_.back() + b_.back() + c_.back()) / 3);
+    const Eigen::Vector3d cross = (b_.back() - a_.back()).cross(c_.back() - a_.back());
+    normals_.push_back(cross.norm() > 0 ? Eigen::Vector3d(cross.normalized()) : Eigen::Vector3d::UnitZ());
+  }
+  order_.resize(n);
+  std::iota(order_.begin(), order_.end(), 0);
+  nodes_.reserve(2 * n / kLeafTriangles + 2);
+  if (n > 0) Build(0, n);
+}
+
+int TriangleBvh::Build(int first, int count) {
+  Node node;
+  node.lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  node.hi = -node.lo;
+  for (int k = first; k < first + count; ++k) {
+    const int t = order_[k];
+    node.lo = node.lo.cwiseMin(a_[t]).cwiseMin(b_[t]).cwiseMin(c_[t]);
+    node.hi = node.hi.cwiseMax(a_[t]).cwiseMax(b_[t]).cwiseMax(c_[t]);
+  }
+  const int index = static_cast<int>(nodes_.size());
+  nodes_.push_back(node);
+  if (count <= kLeafTriangles) {
+    nodes_[index].first = first;
+    nodes_[index].count = count;
+    return index;
+  }
+  int axis = 0;
+  (node.hi - node.lo).maxCoeff(&axis);
+  const int half = count / 2;
+  std::nth_element(order_.begin() + first, order_.begin() + first + half, order_.begin() + first + count,
+                   [&](int p, int q) { return centroid_[p][axis] < centroid_[q][axis]; });
+  const int left = Build(first, half);
+  const int right = Build(first + half, count - half);
+  nodes_[index].left = left;
+  nodes_[index].right = right;
+  return index;
+}
+
+NearestPoint TriangleBvh::Nearest(const Eigen::Vector3d& x) const {
+  NearestPoint best;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  if (nodes_.empty()) return best;
+  int stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (BoxDistanceSquared(x, node.lo, node.hi) >= best_d2) continue;
+    if (node.left < 0) {
+      for (int k = node.first; k < node.first + node.count; ++k) {
+        const int t = order_[k];
+        const Eigen::Vector3d q = ClosestPointOnTriangle(x, a_[t], b_[t], c_[t]);
+        const double d2 = (q - x).squaredNorm();
+        if (d2 < best_d2) {
+          best_d2 = d2;
+          best.point = q;
+          best.triangle = t;
+        }
+      }
+      continue;
+    }
+    // Nearer child last on the stack, so it is searched first.
+    const Node& l = nodes_[node.left];
+    const Node& r = nodes_[node.right];
+    const bool left_first = BoxDistanceSquared(x, l.lo, l.hi) <= BoxDistanceSquared(x, r.lo, r.hi);
+    stack[top++] = left_first ? node.right : node.left;
+    stack[top++] = left_first ? node.left : node.right;
+  }
+  best.distance_m = std::sqrt(best_d2);
+  return best;
+}
+
+}  // namespace hoverlab::cfd

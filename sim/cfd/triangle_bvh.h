@@ -1,0 +1,41 @@
+// Nearest surface point queries on one triangle mesh through a bounding-volume hierarchy: axis-
+// aligned boxes split at the median centroid of their longest axis down to leaves of a few
+// triangles; a query descends nearer child first and skips boxes farther than the best point so
+// far (the closest point of a triangle is Ericson's, closest_point.h). For a moving rigid part the
+// tree is built once in the part's frame and queried with points taken into that frame.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "sim/model/mesh.h"
+
+namespace hoverlab::cfd {
+
+struct NearestPoint {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  int triangle = -1;
+  double distance_m = 0;
+};
+
+class TriangleBvh {
+ public:
+  TriangleBvh() = default;
+  explicit TriangleBvh(const TriangleMesh& mesh);
+  NearestPoint Nearest(const Eigen::Vector3d& x) const;
+  // Unit outward normal of triangle T (counter-clockwise seen from outside).
+  Eigen::Vector3d Normal(int t) const { return normals_[t]; }
+
+ private:
+  struct Node {
+    Eigen::Vector3d lo, hi;
+    int first = 0, count = 0;  // leaf: triangles order_[first, first + count)
+    int left = -1, right = -1;
+  };
+  int Build(int first, int count);
+  std::vector<Eigen::Vector3d> a_, b_, c_, centroid_, normals_;
+  std::vector<int> order_;
+  std::vector<Node> nodes_;
+};
+
+}  // namespace hoverlab::cfd
