@@ -69,9 +69,12 @@ hoverlab_test_binary(cfd_test LABEL unit
           cfd/boundary_test.cpp cfd/case_file_test.cpp cfd/surface_forces_test.cpp
   LIBS hoverlab_cfd)
 hoverlab_test_binary(cfd_validation_test LABEL validation
-  SOURCES cfd/cavity_test.cpp cfd/sphere_test.cpp
+  SOURCES cfd/cavity_test.cpp
   LIBS hoverlab_cfd)
-foreach(target cfd_test cfd_validation_test)
+# The sphere at Re 100 takes 10-15 minutes on the 2-core machine (1820 steps of 276k cells): by hand
+# (`ctest -L slow`), so that CI stays near 20 minutes.
+hoverlab_test_binary(cfd_slow_test LABEL slow SOURCES cfd/sphere_test.cpp LIBS hoverlab_cfd)
+foreach(target cfd_test cfd_validation_test cfd_slow_test)
   target_compile_definitions(${target} PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endforeach()
 # HYPRE against our multigrid, in a binary of its own: it starts MPI (see the file's comment).
@@ -118,7 +121,8 @@ hoverlab_test_binary(cfd_moving_test LABEL unit
   SOURCES cfd/moving_body_test.cpp cfd/rigid_body_coupling_test.cpp cfd/moth_case_test.cpp
   LIBS hoverlab_cfd)
 target_compile_definitions(cfd_moving_test PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-hoverlab_test_binary(cfd_moving_validation_test LABEL validation
+# Oscillating and coupled spheres: 10-15 minutes each on the 2-core machine, so `slow` (by hand).
+hoverlab_test_binary(cfd_moving_validation_test LABEL slow
   SOURCES cfd/oscillating_sphere_test.cpp cfd/coupled_sphere_test.cpp
   LIBS hoverlab_cfd)
 target_compile_definitions(cfd_moving_validation_test PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
