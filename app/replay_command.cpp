@@ -14,7 +14,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <numbers>
 #include <sstream>
 
 #include "app/commands.h"
@@ -34,7 +33,6 @@ namespace hoverlab::app {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 struct ReplayArgs {
   std::string trial_dir, out_dir, scenario_path;
@@ -200,7 +198,7 @@ int RunReplay(const ReplayArgs& args) {
   // 8. Experiment beside simulation through camera k.
   std::printf("== replay %d/%d: experiment beside simulation (camera %d)\n", done + 1, total, args.camera);
   SideBySideViews views_source(trial.string(), stage.string(), coefs, args.camera);
-  const std::vector<FlightSample> simulated = ReadSimulatedSamples((stage / "simulate" / "timeseries.csv").string());
+  const std::vector<FlightSample>& simulated = views_source.simulated();
   const int frames = views_source.frames();
   const double period = views_source.period_s(), fps = views_source.frame_rate_hz();
   const LabPlacement& placement = views_source.placement();

@@ -50,6 +50,7 @@ class SideBySideViews {
   int width() const { return width_; }
   int height() const { return height_; }
   const LabPlacement& placement() const { return placement_; }
+  const std::vector<FlightSample>& simulated() const { return simulated_; }  // simulate/timeseries.csv
   // Frame FRAME recorded (left) and simulated (right); the fractions of non-background pixels of
   // each half, if asked.
   GreyImage Frame(int frame, double* recorded_nonblank = nullptr, double* rendered_nonblank = nullptr);
