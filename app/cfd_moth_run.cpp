@@ -27,7 +27,8 @@ std::string Padded(long step) {
 
 }  // namespace
 
-int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir) {
+int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, const MothCfdRunOptions& options) {
+  const auto run_start = std::chrono::steady_clock::now();
   const MothModel model = LoadMothModel(c.moth->model_path);
   const cfd::Grid grid = c.MakeGrid();
   cfd::MothFlow flow(grid, c.boundaries, c.options, model, *c.moth);
@@ -116,6 +117,7 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir) {
                   r.flow.poisson_converged ? "" : " (not converged)", r.force_N.z() / flow.weight_N(),
                   p.body_pitch_rad * kDeg, p.stroke_plane_rad * kDeg);
     if (c.output.fields_every > 0 && step % c.output.fields_every == 0) write_fields(step);
+    if (options.progress) options.progress(step, steps);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (outcome == "completed") write_fields(flow.solver().state().step);
@@ -141,7 +143,10 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir) {
   const double per_step = fz.empty() ? 0.0 : seconds / static_cast<double>(fz.size());
   summary << ",\n  \"seconds_per_step\": " << FormatNumber(per_step)
           << ",\n  \"seconds_per_wingbeat\": " << FormatNumber(per_step * steps_per_wingbeat)
-          << ",\n  \"steps_with_unconverged_poisson\": " << unconverged << "\n}\n";
+          << ",\n  \"steps_with_unconverged_poisson\": " << unconverged
+          << ",\n  \"run_time_s\": "  // setup, time loop and fields, as the user waited
+          << FormatNumber(std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count())
+          << "\n}\n";
   outputs.Open((dir / "summary.json").string()) << summary.str();
   outputs.Commit();
   std::printf("%s at step %ld (t/T %.3f), %.3g s per wingbeat; wrote %s/forces.csv, summary.json\n", outcome.c_str(),

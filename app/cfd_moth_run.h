@@ -1,16 +1,22 @@
 // The time loop of `hoverlab cfd` for a case with a "moth" section (sim/cfd/moth_flow.h).
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "sim/cfd/case_file.h"
 
 namespace hoverlab::app {
 
+// What a caller may add to a run (`hoverlab replay --cfd` draws its progress bar with it).
+struct MothCfdRunOptions {
+  std::function<void(long step, long steps)> progress;  // after every step; empty: none
+};
+
 // Runs C (which has a moth) for STEPS steps into OUT_DIR: forces.csv (loads of body and wings,
 // placement, control torque, solver diagnostics per step), summary.json (cycle means of the
-// vertical force against the weight, time per wingbeat), case.json and VTK fields. Returns the
-// exit status (3 when the flow diverged).
-int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir);
+// vertical force against the weight, time per wingbeat, the run's wall time), case.json and VTK
+// fields. Returns the exit status (3 when the flow diverged).
+int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, const MothCfdRunOptions& options = {});
 
 }  // namespace hoverlab::app

@@ -1,12 +1,14 @@
 // hoverlab figure: figures on their own.
 //   comparison, parameters, side-by-side: the figures of a replay (app/replay_figures.h) from a
-//     replay folder, one at a time (the maps are `hoverlab sweep` of DIR/maps/scenario.json);
+//     replay folder, one at a time (the comparison with the CFD's series where the replay ran
+//     --cfd; the maps are `hoverlab sweep` of DIR/maps/scenario.json);
 //   wingbeat: one wingbeat of the quasi-steady moth
 // like the study's Fig. 6a: the wingtip path seen from the moth's right side (lab x forward, z
 // up, hinge at the origin, hover posture), the instantaneous aerodynamic force of the wing pair
 // as arrows from the tip, and the path of the centre of pressure.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "app/commands.h"
 #include "app/replay_figures.h"
@@ -73,16 +75,14 @@ struct ReplayFigureArgs {
   std::string replay_dir, trial_dir, out_path;
   int camera = 1, frame = -1;
   double wingbeat = 1;
+  bool cfd_span = false;  // comparison: only the wingbeats of the replay's CFD
 };
 
 int RunComparison(const ReplayFigureArgs& args) {
-  const std::string dir = args.replay_dir + "/";
-  const nlohmann::json fit = ReadJsonFile(dir + "fit/fit.json");
-  const double period_s = fit["physical"]["scales"]["T_s"].get<double>();
-  WriteLinePlot(ComparisonFigure(dir + "kinematics/kinematics.csv", ReadSimulatedSamples(dir + "simulate/timeseries.csv"),
-                                 fit, period_s),
+  WriteLinePlot(ReplayComparisonFigure(args.replay_dir, args.cfd_span ? ComparisonSpan::kCfd : ComparisonSpan::kTrial),
                 args.out_path);
-  std::printf("wrote %s\n", args.out_path.c_str());
+  const bool with_cfd = std::filesystem::exists(args.replay_dir + "/cfd/forces.csv");
+  std::printf("wrote %s%s\n", args.out_path.c_str(), with_cfd ? " (with the replay's CFD)" : "");
   return 0;
 }
 
@@ -118,13 +118,15 @@ Runner AddFigureCommand(CLI::App& app) {
   wingbeat->add_option("--arrows", args->arrows, "force arrows per wingbeat")->capture_default_str()->check(CLI::Range(1, 200));
 
   auto replay = std::make_shared<ReplayFigureArgs>();
-  CLI::App* comparison = app.add_subcommand("comparison", "a replay's measured against simulated pitch (Figs. 4e, 10, 15)");
+  CLI::App* comparison = app.add_subcommand(
+      "comparison", "a replay's measured against simulated pitch, with its CFD where it ran one (Figs. 4e, 10, 15)");
   CLI::App* parameters = app.add_subcommand("parameters", "a replay's fitted controller with its 95% intervals");
   CLI::App* side = app.add_subcommand("side-by-side", "a replay's video frame beside the simulation, same camera (Fig. 14)");
   for (CLI::App* sub : {comparison, parameters, side}) {
     sub->add_option("--replay", replay->replay_dir, "folder written by hoverlab replay")->required();
     sub->add_option("--out", replay->out_path, "figure (.png)")->required();
   }
+  comparison->add_flag("--cfd-span", replay->cfd_span, "only the wingbeats of the replay's CFD (a replay with --cfd)");
   side->add_option("--trial", replay->trial_dir, "trial folder (default: the replay's)");
   side->add_option("--camera", replay->camera, "camera (1-based)")->capture_default_str();
   side->add_option("--wingbeat", replay->wingbeat, "time, in wingbeats from the start")->capture_default_str();

@@ -6,6 +6,14 @@
 //   with the fitted point → experiment beside simulation through camera k (snapshots, an MP4) →
 //   a report (report.html with the figures, summary.json with the numbers).
 //
+// With --cfd the fitted controller also flies the coupled CFD of the free moth (app/cfd_moth_run.h,
+// sim/cfd/moth_flow.h) for --cfd-wingbeats wingbeats, right after the reduced model: a moth case
+// (--cfd-case, by default the shipped Case 1 case, data/cases/moth_free_case1.json) gives the grid,
+// fluid, time step, boundaries, hinge and output; the replay sets the moth (the scenario's), the
+// motion (free), the controller and the initial tilt (the fit's). Its outputs go to DIR/cfd/, its
+// body pitch and stroke plane into the comparison figure, its cycle-mean lift and run time into
+// the report. A CFD that diverges ends the replay with the CFD's status (3) and DIR untouched.
+//
 // Everything is written under DIR.partial and renamed to DIR at the end (an older DIR is replaced
 // then), so an interrupted replay leaves no mixture of old and new outputs; a rerun starts by
 // removing a leftover DIR.partial.
@@ -14,8 +22,12 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
+#include <string>
+#include <vector>
 
+#include "app/cfd_moth_run.h"
 #include "app/commands.h"
 #include "app/dispatch.h"
 #include "app/progress_bar.h"
@@ -23,7 +35,9 @@
 #include "calib/dltdv_files.h"
 #include "core/csv.h"
 #include "core/input_error.h"
+#include "sim/cfd/case_file.h"
 #include "sim/flight/scenario.h"
+#include "sim/model/moth_model.h"
 #include "sim/render/line_plot.h"
 #include "sim/render/replay_views.h"
 #include "sim/render/video_writer.h"
@@ -40,7 +54,109 @@ struct ReplayArgs {
   int camera = 1;
   std::vector<int> snapshots{1, 5, 10, 15};
   int map_cells = 30;
+  std::string cfd_case;  // empty: DefaultCfdCase
+  int cfd_wingbeats = 2;
 };
+
+// The shipped moth case of the data folder the scenario's moth model comes from:
+// data/moth/MODEL.json → data/cases/moth_free_case1.json (64³, 400 steps per wingbeat).
+std::string DefaultCfdCase(const std::string& model_path) {
+  return (fs::path(model_path).parent_path().parent_path() / "cases" / "moth_free_case1.json")
+      .lexically_normal()
+      .string();
+}
+
+// The replay's CFD case before it flies anything: checked before the first stage runs, so that a
+// bad one is refused (status 2) with nothing written.
+struct ReplayCfd {
+  std::string case_path;
+  cfd::CfdCase base;
+  double period_s = 0;
+  long steps_per_wingbeat = 0;
+};
+
+ReplayCfd LoadReplayCfd(const ReplayArgs& args, const std::string& scenario_path) {
+  ReplayCfd r;
+  const Scenario start = LoadScenario(scenario_path);
+  r.case_path = args.cfd_case.empty() ? DefaultCfdCase(start.model_path) : args.cfd_case;
+  if (!fs::exists(r.case_path)) {
+    throw InputError::In(r.case_path, args.cfd_case.empty()
+                                          ? "no such file: the default case of --cfd (cases/moth_free_case1.json "
+                                            "beside the folder of the scenario's moth model); give --cfd-case FILE"
+                                          : "--cfd-case: no such file");
+  }
+  r.base = cfd::LoadCfdCase(r.case_path);
+  if (!r.base.moth) {
+    throw InputError::In(r.case_path, "--cfd-case: the case has no \"moth\" section; the replay flies the fitted "
+                                      "moth in a moth case (such as data/cases/moth_free_case1.json)");
+  }
+  r.period_s = LoadMothModel(start.model_path).period_s;
+  const double per_beat = r.period_s / r.base.options.dt_s;
+  r.steps_per_wingbeat = std::lround(per_beat);
+  // Cycle means (the lift against the weight) need whole wingbeats of steps.
+  if (r.steps_per_wingbeat < 1 || std::abs(per_beat - static_cast<double>(r.steps_per_wingbeat)) > 1e-6) {
+    throw InputError::In(r.case_path, "time.dt_s: the wingbeat of the scenario's moth (" + std::to_string(r.period_s) +
+                                          " s) is not a whole number of steps; the replay's CFD needs one");
+  }
+  return r;
+}
+
+// The case flying the fitted scenario: its moth, free, under the fitted controller from the fitted
+// initial tilt, for WINGBEATS wingbeats. What the case said otherwise is replaced and said so in
+// WARNINGS; so is a perturbation pulse of the fit, which has no counterpart in the CFD.
+cfd::CfdCase FittedCfdCase(const ReplayCfd& r, const Scenario& fitted, int wingbeats,
+                           std::vector<std::string>* warnings) {
+  cfd::CfdCase c = r.base;
+  const ControllerSettings& k = fitted.controller;
+  char gains[160];
+  std::snprintf(gains, sizeof gains, "G_C* %.4g, G_V* %.4g, t_C* %.4g, t_V* %.4g", k.G_C_star, k.G_V_star,
+                k.t_C_star, k.t_V_star);
+  c.name = fitted.name + ": " + gains + " on the grid of " + fs::path(r.case_path).filename().string();
+  c.steps = wingbeats * r.steps_per_wingbeat;
+  if (fs::weakly_canonical(c.moth->model_path) != fs::weakly_canonical(fitted.model_path)) {
+    warnings->push_back("the case's moth model " + c.moth->model_path + " is replaced by the scenario's, " +
+                        fitted.model_path);
+  }
+  if (c.moth->motion == cfd::MothCfdSetup::Motion::kFixed) {
+    warnings->push_back("the case holds the moth fixed; the replay flies it free");
+  }
+  c.moth->model_path = fitted.model_path;
+  c.moth->motion = cfd::MothCfdSetup::Motion::kFree;
+  c.moth->controller = fitted.controller;
+  c.moth->initial_tilt_deg = fitted.perturbation.initial_tilt_deg;
+  if (fitted.perturbation.pulse) {
+    warnings->push_back("the fitted perturbation pulse is not applied in the CFD (only the initial tilt, " +
+                        std::to_string(fitted.perturbation.initial_tilt_deg) + " deg)");
+  }
+  return c;
+}
+
+// The CFD's numbers for summary.json, from its own summary (cfd/summary.json) and forces.csv.
+nlohmann::ordered_json CfdSummary(const fs::path& stage, const ReplayCfd& r, const cfd::CfdCase& c, int wingbeats,
+                                  const std::vector<std::string>& warnings) {
+  const nlohmann::json s = ReadJsonFile((stage / "cfd" / "summary.json").string());
+  nlohmann::ordered_json j;
+  j["case"] = fs::absolute(r.case_path).lexically_normal().string();
+  j["grid_cells"] = {c.axes[0].cells, c.axes[1].cells, c.axes[2].cells};
+  j["steps_per_wingbeat"] = r.steps_per_wingbeat;
+  j["wingbeats"] = wingbeats;
+  j["initial_tilt_deg"] = c.moth->initial_tilt_deg;
+  j["outcome"] = s["outcome"];
+  // Cycle mean of the vertical force over the wingbeats after the first (its start-up from rest),
+  // or over the only one.
+  const bool after_first = s.contains("mean_Fz_over_weight_after_first_wingbeat");
+  j["cycle_mean_lift_over_weight"] =
+      after_first ? s["mean_Fz_over_weight_after_first_wingbeat"] : s["last_wingbeat_mean_Fz_over_weight"];
+  j["cycle_mean_wingbeats"] = {after_first ? 2 : wingbeats, wingbeats};
+  const std::vector<FlightSample> samples = ReadCfdSamples((stage / "cfd" / "forces.csv").string());
+  j["hinge_z_change_m"] = samples.back().hinge_z_m - c.moth->hinge_m.z();
+  j["run_time_s"] = s["run_time_s"];
+  j["seconds_per_wingbeat"] = s["seconds_per_wingbeat"];
+  j["steps_with_unconverged_poisson"] = s["steps_with_unconverged_poisson"];
+  j["outputs"] = {"cfd/forces.csv", "cfd/summary.json", "cfd/case.json"};
+  j["warnings"] = warnings;
+  return j;
+}
 
 std::string Html(std::string text) {
   std::string out;
@@ -60,6 +176,38 @@ std::string Number(const nlohmann::json& value) {
   out.precision(6);
   out << value.get<double>();
   return out.str();
+}
+
+// The report's section on the CFD of the fitted controller (summary.json's "cfd").
+std::string CfdHtml(const nlohmann::ordered_json& cfd) {
+  std::ostringstream h;
+  const auto& cells = cfd["grid_cells"];
+  h << "<h2>Coupled CFD of the fitted controller</h2>\n<p>The free moth under the fitted controller, from "
+    << Number(cfd["initial_tilt_deg"]) << "° of tilt, for " << Number(cfd["wingbeats"])
+    << (cfd["wingbeats"] == 1 ? " wingbeat" : " wingbeats") << " on " << Number(cells[0]) << " × "
+    << Number(cells[1]) << " × " << Number(cells[2]) << " cells, "
+    << Number(cfd["steps_per_wingbeat"]) << " steps per wingbeat (case <code>" << Html(cfd["case"].get<std::string>())
+    << "</code>): cycle-mean lift <span data-key=\"cycle_mean_lift_over_weight\">"
+    << Number(cfd["cycle_mean_lift_over_weight"]) << "</span> of the weight over "
+    << (cfd["cycle_mean_wingbeats"][0] == cfd["cycle_mean_wingbeats"][1]
+            ? "wingbeat " + Number(cfd["cycle_mean_wingbeats"][1])
+            : "wingbeats " + Number(cfd["cycle_mean_wingbeats"][0]) + "–" + Number(cfd["cycle_mean_wingbeats"][1]))
+    << "; the hinge moved <span data-key=\"hinge_z_change_m\">" << Number(cfd["hinge_z_change_m"])
+    << "</span> m vertically; run time <span data-key=\"run_time_s\">" << Number(cfd["run_time_s"])
+    << "</span> s (<span data-key=\"seconds_per_wingbeat\">" << Number(cfd["seconds_per_wingbeat"])
+    << "</span> s per wingbeat). Its body pitch and stroke plane are the dashed lines of the comparison figure, "
+       "here over its own wingbeats; its loads and placement at every step are in "
+       "<a href=\"cfd/forces.csv\">cfd/forces.csv</a>.</p>\n"
+    << "<img src=\"comparison_cfd.png\" alt=\"measured, reduced model and CFD over the CFD's wingbeats\">\n";
+  const double lift = cfd["cycle_mean_lift_over_weight"].get<double>();
+  if (lift < 0.9 || lift > 1.1) {
+    h << "<p class=\"warn\">The CFD's wings carry " << Number(cfd["cycle_mean_lift_over_weight"])
+      << " of the weight on this grid, so its moth does not hover: it " << (lift < 1 ? "sinks" : "climbs")
+      << " while the controller works on its pitch. Its attitude is no evidence about the trial until the CFD "
+         "carries the weight.</p>\n";
+  }
+  for (const auto& w : cfd["warnings"]) h << "<p class=\"warn\">CFD: " << Html(w.get<std::string>()) << "</p>\n";
+  return h.str();
 }
 
 std::string ReportHtml(const nlohmann::ordered_json& summary, const std::vector<std::string>& snapshots) {
@@ -93,6 +241,7 @@ std::string ReportHtml(const nlohmann::ordered_json& summary, const std::vector<
     << Number(summary["simulation"]["peak_tilt_deg"]) << "</span>°.</p>\n"
     << "<img src=\"comparison.png\" alt=\"measured and simulated pitch\">\n"
     << "<img src=\"parameters.png\" alt=\"fitted parameters with intervals\">\n";
+  if (summary.contains("cfd")) h << CfdHtml(summary["cfd"]);
   h << "<h2>Experiment beside simulation, camera " << Number(summary["views"]["camera"]) << "</h2>\n";
   for (const std::string& s : snapshots) h << "<figure><img src=\"" << s << "\"><figcaption>" << s << "</figcaption></figure>\n";
   if (summary["views"]["video"].is_string())
@@ -103,7 +252,7 @@ std::string ReportHtml(const nlohmann::ordered_json& summary, const std::vector<
     << "<h2>Cost profiles along the latencies</h2>\n<img src=\"fit/profile_t_C.png\"><img src=\"fit/profile_t_V.png\">\n"
     << "<h2>Kinematics</h2>\n<img src=\"kinematics/kinematics.png\">\n"
     << "<p>Every number here is in <a href=\"summary.json\">summary.json</a>; the stages' own outputs are in "
-       "their folders (reconstruct/, kinematics/, fit/, simulate/, maps/).</p>\n</body></html>\n";
+       "their folders (reconstruct/, kinematics/, fit/, simulate/, maps/, and cfd/ with --cfd).</p>\n</body></html>\n";
   return h.str();
 }
 
@@ -120,6 +269,7 @@ double RmsDifference(const std::string& fitted_csv, const std::string& residual_
 }
 
 int RunReplay(const ReplayArgs& args) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // the stages' lines in order with the bars, also in a log file
   const fs::path trial(args.trial_dir);
   const TrialConfig config = ReadTrialConfig((trial / "trial.json").string());
   const std::string scenario_path =
@@ -127,15 +277,13 @@ int RunReplay(const ReplayArgs& args) {
   if (!fs::exists(scenario_path)) {
     throw InputError::In(trial.string(), "no scenario.json (the moth model and the fit's start); give --scenario");
   }
-  if (args.cfd) {
-    throw InputError("--cfd: the coupled CFD replay of a fitted trial is not available in this build (the flying "
-                     "moth in the CFD is issue 8); run without --cfd for the reduced model");
-  }
+  std::optional<ReplayCfd> cfd;
+  if (args.cfd) cfd = LoadReplayCfd(args, scenario_path);
   const fs::path out(args.out_dir);
   const fs::path stage = out.string() + ".partial";
   fs::remove_all(stage);
   fs::create_directories(stage);
-  const int total = 10;
+  const int total = cfd ? 11 : 10;
   int done = 0;
   ProgressBar bar("replay");
   const auto run = [&](const std::string& what, const std::vector<std::string>& command) {
@@ -184,6 +332,34 @@ int RunReplay(const ReplayArgs& args) {
               "--out", (stage / "fit").string()});
   const std::string fitted = (stage / "fit" / "fitted_scenario.json").string();
   run("simulate the fitted model", {"simulate", "--scenario", fitted, "--out", (stage / "simulate").string()});
+  // With --cfd, the same fitted controller in the coupled CFD; a CFD that diverges ends the replay
+  // here, with DIR as it was.
+  nlohmann::ordered_json cfd_summary;
+  if (cfd) {
+    std::printf("== replay %d/%d: CFD of the fitted model (%d wingbeat%s)\n", done + 1, total, args.cfd_wingbeats,
+                args.cfd_wingbeats == 1 ? "" : "s");
+    std::fflush(stdout);
+    std::vector<std::string> warnings;
+    const cfd::CfdCase c = FittedCfdCase(*cfd, LoadScenario(fitted), args.cfd_wingbeats, &warnings);
+    for (const std::string& w : warnings) std::printf("warning: %s\n", w.c_str());
+    ProgressBar cfd_bar("cfd");
+    MothCfdRunOptions options;
+    options.progress = [&cfd_bar](long step, long steps) {
+      cfd_bar.Update(static_cast<int>(step), static_cast<int>(steps));
+    };
+    const int status = RunMothCfd(c, c.steps, (stage / "cfd").string(), options);
+    if (status != 0) {
+      const nlohmann::json s = ReadJsonFile((stage / "cfd" / "summary.json").string());
+      std::fprintf(stderr,
+                   "hoverlab: replay: the CFD of the fitted controller %s at step %ld of %ld (t/T %.3f); %s was not "
+                   "written, the CFD's outputs up to there are in %s/cfd/\n",
+                   s["outcome"].get<std::string>().c_str(), s["step"].get<long>(), c.steps,
+                   s["time_s"].get<double>() / cfd->period_s, out.string().c_str(), stage.string().c_str());
+      return status;
+    }
+    cfd_summary = CfdSummary(stage, *cfd, c, args.cfd_wingbeats, warnings);
+    bar.Update(++done, total);
+  }
   // The maps run the study's 20 wingbeats per cell (t_V* reaches 20), whatever the trial's length.
   nlohmann::json map_scenario = ReadJsonFile(fitted);
   map_scenario["duration_wingbeats"] = std::max(20.0, map_scenario["duration_wingbeats"].get<double>());
@@ -198,7 +374,6 @@ int RunReplay(const ReplayArgs& args) {
   // 8. Experiment beside simulation through camera k.
   std::printf("== replay %d/%d: experiment beside simulation (camera %d)\n", done + 1, total, args.camera);
   SideBySideViews views_source(trial.string(), stage.string(), coefs, args.camera);
-  const std::vector<FlightSample>& simulated = views_source.simulated();
   const int frames = views_source.frames();
   const double period = views_source.period_s(), fps = views_source.frame_rate_hz();
   const LabPlacement& placement = views_source.placement();
@@ -238,8 +413,14 @@ int RunReplay(const ReplayArgs& args) {
   // 9. Figures and the report.
   std::printf("== replay %d/%d: report\n", done + 1, total);
   const nlohmann::json fit = ReadJsonFile(stage / "fit" / "fit.json");
-  WriteLinePlot(ComparisonFigure((stage / "kinematics" / "kinematics.csv").string(), simulated, fit, period),
-                (stage / "comparison.png").string());
+  const LinePlot comparison = ReplayComparisonFigure(stage.string());
+  WriteLinePlot(comparison, (stage / "comparison.png").string());
+  nlohmann::ordered_json comparison_series = nlohmann::ordered_json::array();
+  for (const PlotSeries& series : comparison.series) comparison_series.push_back(series.label);
+  if (cfd) {
+    WriteLinePlot(ReplayComparisonFigure(stage.string(), ComparisonSpan::kCfd),
+                  (stage / "comparison_cfd.png").string());
+  }
   WriteLinePlot(ParametersFigure(fit), (stage / "parameters.png").string());
   const nlohmann::json simulation = ReadJsonFile(stage / "simulate" / "summary.json");
   nlohmann::ordered_json summary;
@@ -256,15 +437,18 @@ int RunReplay(const ReplayArgs& args) {
                     {"termination", fit["termination"]}, {"iterations", fit["iterations"]}};
   summary["comparison"] = {
       {"body_pitch_rms_deg", RmsDifference((stage / "fit" / "fitted.csv").string(), "body_pitch_residual_deg")},
-      {"stroke_plane_rms_deg", RmsDifference((stage / "fit" / "fitted.csv").string(), "stroke_plane_residual_deg")}};
+      {"stroke_plane_rms_deg", RmsDifference((stage / "fit" / "fitted.csv").string(), "stroke_plane_residual_deg")},
+      {"series", comparison_series}};
   summary["simulation"] = {{"peak_tilt_deg", simulation["peak_tilt_deg"]},
                            {"peak_body_tilt_deg", simulation["peak_body_tilt_deg"]},
                            {"diverged", simulation["diverged"]},
                            {"growth_rate_per_s", simulation["growth_rate_per_s"]}};
+  if (cfd) summary["cfd"] = cfd_summary;
   summary["views"] = views;
   summary["figures"] = {"comparison.png", "parameters.png", "maps/gains/map.png", "maps/latencies/map.png",
                         "fit/fit.png", "fit/residuals.png", "fit/profile_t_C.png", "fit/profile_t_V.png",
                         "kinematics/kinematics.png"};
+  if (cfd) summary["figures"].push_back("comparison_cfd.png");
   std::ofstream(stage / "summary.json") << summary.dump(2) << '\n';
   std::ofstream(stage / "report.html") << ReportHtml(summary, snapshot_files);
   bar.Update(++done, total);
@@ -275,6 +459,11 @@ int RunReplay(const ReplayArgs& args) {
               Number(fit["estimates"]["G_C_star"]).c_str(), Number(fit["estimates"]["G_V_star"]).c_str(),
               Number(fit["estimates"]["t_C_star"]).c_str(), Number(fit["estimates"]["t_V_star"]).c_str(),
               fit["identifiable"].get<bool>() ? "" : " (NOT identified)");
+  if (cfd) {
+    std::printf("CFD of the fitted controller: cycle-mean lift %s of the weight, hinge moved %s m vertically, %s s\n",
+                Number(cfd_summary["cycle_mean_lift_over_weight"]).c_str(),
+                Number(cfd_summary["hinge_z_change_m"]).c_str(), Number(cfd_summary["run_time_s"]).c_str());
+  }
   std::printf("wrote %s/report.html and summary.json (%.1f s)\n", out.string().c_str(), bar.elapsed_s());
   return 0;
 }
@@ -287,7 +476,14 @@ Runner AddReplayCommand(CLI::App& app) {
   app.add_option("--out", args->out_dir, "output folder (replaced at the end of a successful replay)")->required();
   app.add_option("--scenario", args->scenario_path, "scenario: the model and the fit's start (default TRIAL/scenario.json)");
   app.add_flag("--track", args->track, "track the points from points/seeds.csv even where points/xypts.csv exists");
-  app.add_flag("--cfd", args->cfd, "also simulate the fitted controller with the CFD");
+  CLI::Option* cfd = app.add_flag("--cfd", args->cfd, "also fly the fitted controller in the coupled CFD (DIR/cfd/)");
+  app.add_option("--cfd-case", args->cfd_case,
+                 "moth case giving the CFD's grid, fluid and time step (default: data/cases/moth_free_case1.json)")
+      ->needs(cfd);
+  app.add_option("--cfd-wingbeats", args->cfd_wingbeats, "wingbeats of the CFD")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000))
+      ->needs(cfd);
   app.add_option("--camera", args->camera, "camera shown beside the simulation (1-based)")->capture_default_str();
   app.add_option("--snapshots", args->snapshots, "wingbeats of the side-by-side snapshots")->delimiter(',');
   app.add_option("--map-cells", args->map_cells, "cells per axis of the gain and latency maps")->capture_default_str();

@@ -78,8 +78,25 @@ std::vector<FlightSample> ReadSimulatedSamples(const std::string& path) {
   return samples;
 }
 
+std::vector<FlightSample> ReadCfdSamples(const std::string& path) {
+  const CsvTable table = ReadCsv(path);
+  const auto column = Columns(table, {"t_s", "hinge_x_m", "hinge_z_m", "body_pitch_deg", "stroke_plane_deg"});
+  std::vector<FlightSample> samples;
+  for (const auto& row : table.rows) {
+    FlightSample s;
+    s.time_s = row[column.at("t_s")];
+    s.hinge_x_m = row[column.at("hinge_x_m")];
+    s.hinge_z_m = row[column.at("hinge_z_m")];
+    s.body_pitch_rad = row[column.at("body_pitch_deg")] / kDeg;
+    s.stroke_plane_rad = row[column.at("stroke_plane_deg")] / kDeg;
+    samples.push_back(s);
+  }
+  if (samples.empty()) throw InputError::In(path, "no steps");
+  return samples;
+}
+
 LinePlot ComparisonFigure(const std::string& kinematics_csv, const std::vector<FlightSample>& simulated,
-                          const nlohmann::json& fit, double period_s) {
+                          const nlohmann::json& fit, double period_s, const std::vector<FlightSample>& cfd) {
   const CsvTable k = ReadCsv(kinematics_csv);
   const auto column = Columns(k, {"time_s", "body_pitch_deg", "stroke_plane_deg"});
   const double t0 = k.rows.empty() ? 0.0 : k.rows[0][column.at("time_s")];
@@ -105,6 +122,49 @@ LinePlot ComparisonFigure(const std::string& kinematics_csv, const std::vector<F
     stroke_s.y.push_back(s.stroke_plane_rad * kDeg + stroke_offset);
   }
   plot.series = {body_m, stroke_m, body_s, stroke_s};
+  if (!cfd.empty()) {
+    plot.title = "experiment (dots), reduced model (lines), CFD (dashed)";
+    // The CFD resolves the wingbeat, so its angles carry the within-stroke wobble the reduced
+    // model averages away.
+    PlotSeries body_c{"body, CFD", {}, {}, "c|2"}, stroke_c{"stroke plane, CFD", {}, {}, "m|2"};
+    for (const FlightSample& s : cfd) {
+      body_c.x.push_back(s.time_s / period_s);
+      body_c.y.push_back(s.body_pitch_rad * kDeg + body_offset);
+      stroke_c.x.push_back(s.time_s / period_s);
+      stroke_c.y.push_back(s.stroke_plane_rad * kDeg + stroke_offset);
+    }
+    plot.series.push_back(body_c);
+    plot.series.push_back(stroke_c);
+  }
+  return plot;
+}
+
+LinePlot ReplayComparisonFigure(const std::string& replay_dir, ComparisonSpan span) {
+  const fs::path dir(replay_dir);
+  const nlohmann::json fit = ReadJsonFile((dir / "fit" / "fit.json").string());
+  const double period_s = fit["physical"]["scales"]["T_s"].get<double>();
+  const fs::path cfd_csv = dir / "cfd" / "forces.csv";
+  if (span == ComparisonSpan::kCfd && !fs::exists(cfd_csv)) {
+    throw InputError::In(replay_dir, "no cfd/forces.csv: the replay did not run the CFD (hoverlab replay --cfd)");
+  }
+  const std::vector<FlightSample> cfd =
+      fs::exists(cfd_csv) ? ReadCfdSamples(cfd_csv.string()) : std::vector<FlightSample>{};
+  LinePlot plot =
+      ComparisonFigure((dir / "kinematics" / "kinematics.csv").string(),
+                       ReadSimulatedSamples((dir / "simulate" / "timeseries.csv").string()), fit, period_s, cfd);
+  if (span == ComparisonSpan::kCfd) {
+    const double last = cfd.back().time_s / period_s;
+    for (PlotSeries& series : plot.series) {
+      std::size_t kept = 0;
+      for (std::size_t i = 0; i < series.x.size(); ++i) {
+        if (series.x[i] > last) continue;
+        series.x[kept] = series.x[i];
+        series.y[kept++] = series.y[i];
+      }
+      series.x.resize(kept);
+      series.y.resize(kept);
+    }
+  }
   return plot;
 }
 

@@ -26,10 +26,24 @@ nlohmann::json ReadJsonFile(const std::string& path);
 // The simulation's samples back from `hoverlab simulate`'s timeseries.csv.
 std::vector<FlightSample> ReadSimulatedSamples(const std::string& path);
 
-// Measured (kinematics.csv) against simulated (the fitted model run again, with the fit's
-// observation offsets added): the study's Figs. 4e, 10 and 15 in one.
+// The coupled CFD's placement per step back from `hoverlab cfd`'s forces.csv of a moth case (time,
+// hinge, body pitch, stroke plane; the other fields of a sample stay zero).
+std::vector<FlightSample> ReadCfdSamples(const std::string& path);
+
+// Measured (kinematics.csv) against simulated (the fitted model run again with the reduced model,
+// and, when CFD is not empty, with the coupled CFD; the fit's observation offsets added to both):
+// the study's Figs. 4e, 10 and 15 in one.
 LinePlot ComparisonFigure(const std::string& kinematics_csv, const std::vector<FlightSample>& simulated,
-                          const nlohmann::json& fit, double period_s);
+                          const nlohmann::json& fit, double period_s, const std::vector<FlightSample>& cfd = {});
+
+// How much of the trial a comparison shows: all of it, or only the wingbeats the CFD ran (its few
+// wingbeats are hard to read on the axis of a long trial).
+enum class ComparisonSpan { kTrial, kCfd };
+
+// The comparison of the replay in REPLAY_DIR from its files: kinematics/kinematics.csv,
+// simulate/timeseries.csv, fit/fit.json, and cfd/forces.csv when the replay ran the CFD (kCfd
+// needs it; throws InputError without).
+LinePlot ReplayComparisonFigure(const std::string& replay_dir, ComparisonSpan span = ComparisonSpan::kTrial);
 
 // The four controller parameters with their 95 % intervals, each as a fraction of the range of the
 // study's maps (G_C* 0.29, G_V* 4.35, t_C* 1, t_V* 20), so they share one axis.

@@ -1,12 +1,17 @@
 // hoverlab cfd as a user runs it: outputs, a restart that reproduces the uninterrupted run bit for
-// bit, a diverging run that stops cleanly with its last checkpoint, and bad input refused.
+// bit, a diverging run that stops cleanly with its last checkpoint, bad input refused, and a tiny
+// free moth (tests/data/moth_tiny_case.json) with its force rows, cycle means and strict keys.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
 
 #include "core/csv.h"
 #include "tests/app/run_hoverlab.h"
@@ -126,6 +131,61 @@ TEST(CfdCliTest, BadInputExitsWith2NamingTheKey) {
   const auto run2 = testing::RunHoverlab("cfd --case " + d + " --out " + dir.File("out"));
   EXPECT_EQ(run2.status, 2) << run2.output;
   EXPECT_NE(run2.output.find("time.dt_s"), std::string::npos) << run2.output;
+}
+
+// The tiny free moth of tests/data (24³ cells, 80 steps per wingbeat): its text, with the model's
+// path made absolute so that the case can be rewritten into a temporary folder.
+std::string TinyMothCase() {
+  std::string text = testing::ReadText(HOVERLAB_DATA_DIR "/../tests/data/moth_tiny_case.json");
+  const std::string relative = "\"../../data/moth/manduca_trimmed.json\"";
+  const std::size_t at = text.find(relative);
+  if (at != std::string::npos) text.replace(at, relative.size(), "\"" HOVERLAB_DATA_DIR "/moth/manduca_trimmed.json\"");
+  return text;
+}
+
+TEST(CfdCliTest, AFreeMothWritesAForceRowPerStepAndItsCycleMeans) {
+  TempDir dir;
+  const std::string c = dir.Write("moth.json", TinyMothCase());
+  const auto run = testing::RunHoverlab("cfd --case " + c + " --out " + dir.File("out"));
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_NE(run.output.find("moth Manduca sexta"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("(free)"), std::string::npos) << run.output;
+  const CsvTable forces = ReadCsv(dir.File("out/forces.csv"));
+  ASSERT_EQ(forces.rows.size(), 80u);  // time.steps
+  for (const char* column : {"t_s", "Fz_N", "hinge_x_m", "hinge_z_m", "body_pitch_deg", "stroke_plane_deg",
+                             "control_torque_Nm", "cfl", "poisson_cycles"})
+    EXPECT_NE(std::find(forces.header.begin(), forces.header.end(), column), forces.header.end()) << column;
+  const auto summary = nlohmann::json::parse(testing::ReadText(dir.File("out/summary.json")));
+  for (const char* key : {"outcome", "step", "time_s", "wingbeats_completed", "weight_N",
+                          "last_wingbeat_mean_Fz_over_weight", "seconds_per_step", "seconds_per_wingbeat",
+                          "steps_with_unconverged_poisson", "run_time_s"})
+    EXPECT_TRUE(summary.contains(key)) << key << " missing from " << summary.dump(2);
+  EXPECT_EQ(summary["outcome"], "completed");
+  EXPECT_EQ(summary["step"], 80);
+  EXPECT_EQ(summary["wingbeats_completed"], 1);
+  // One wingbeat, so the cycle mean is over every row: the mean F_z of forces.csv over the weight.
+  const std::size_t fz = std::find(forces.header.begin(), forces.header.end(), "Fz_N") - forces.header.begin();
+  double sum = 0;
+  for (const auto& row : forces.rows) sum += row[fz];
+  const double lift = sum / 80 / summary["weight_N"].get<double>();
+  EXPECT_NEAR(summary["last_wingbeat_mean_Fz_over_weight"].get<double>(), lift, 1e-9 * std::max(1.0, std::abs(lift)));
+  // The effective case keeps the moth section.
+  const auto effective = nlohmann::json::parse(testing::ReadText(dir.File("out/case.json")));
+  EXPECT_EQ(effective["moth"]["motion"], "free");
+  EXPECT_TRUE(std::filesystem::exists(dir.File("out/fields_000080.vtk")));
+}
+
+TEST(CfdCliTest, AMothCaseWithAnUnknownKeyExitsWith2NamingIt) {
+  TempDir dir;
+  std::string text = TinyMothCase();
+  const std::size_t at = text.find("\"initial_tilt_deg\"");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, std::strlen("\"initial_tilt_deg\""), "\"initial_tilt\"");
+  const std::string c = dir.Write("typo.json", text);
+  const auto run = testing::RunHoverlab("cfd --case " + c + " --out " + dir.File("out"));
+  EXPECT_EQ(run.status, 2) << run.output;
+  EXPECT_NE(run.output.find("moth.initial_tilt"), std::string::npos) << run.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.File("out")));
 }
 
 }  // namespace
