@@ -14,6 +14,16 @@ option(HOVERLAB_BENCHMARKS "Build the benchmarks in tests/bench" ON)
 
 include(cmake/warnings.cmake)
 
+# Unity builds: several sources per compiler run, so the heavy headers (CLI11's inline
+# implementation, Eigen, Ceres, nlohmann/json, gtest) are compiled once per batch instead of once
+# per file. Clean builds (CI) get faster; incremental ones recompile a whole batch, so turn it off
+# while editing one file at a time.
+option(HOVERLAB_UNITY_BUILD "Compile sources in batches of 8" ON)
+if(HOVERLAB_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Ceres 2.1 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -31,3 +41,9 @@ add_subdirectory(app)
 
 enable_testing()
 add_subdirectory(tests)
+# TEMP-UNITY: sim/cfd not batched yet
+foreach(t hoverlab_cfd cfd_test cfd_validation_test cfd_slow_test cfd_moving_test cfd_moving_validation_test cfd_hypre_test cfd_plate_test)
+  if(TARGET ${t})
+    set_target_properties(${t} PROPERTIES UNITY_BUILD OFF)
+  endif()
+endforeach()

@@ -29,14 +29,6 @@ struct CfdArgs {
   long steps = -1;  // overrides time.steps (the step to stop at) when ≥ 0
 };
 
-constexpr int kDivergedStatus = 3;
-
-std::string Padded(long step) {
-  char name[32];
-  std::snprintf(name, sizeof name, "%06ld", step);
-  return name;
-}
-
 int RunCfd(const CfdArgs& args) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines appear as they happen, also in a log file
   cfd::CfdCase c = cfd::LoadCfdCase(args.case_path);
@@ -72,7 +64,7 @@ int RunCfd(const CfdArgs& args) {
                        "cfl", "poisson_cycles", "poisson_residual", "max_divergence_rel"});
   auto write_fields = [&](long step) {
     const std::vector<std::uint8_t> none;
-    WriteFileAtomically((dir / ("fields_" + Padded(step) + ".vtk")).string(),
+    WriteFileAtomically((dir / FieldsFileName(step)).string(),
                         cfd::VtkRectilinearGrid(grid, solver.state(), c.options.density_kg_m3,
                                                 ghosts ? ghosts->solid(3) : none, "hoverlab cfd " + c.name));
   };
@@ -119,7 +111,7 @@ int RunCfd(const CfdArgs& args) {
   outputs.Commit();
   std::printf("%s at step %ld (t %.6g s); wrote %s/forces.csv, summary.json%s\n", outcome.c_str(), solver.state().step,
               solver.time_s(), args.out_dir.c_str(), outcome == "completed" ? ", checkpoint.bin and fields" : "");
-  return outcome == "completed" ? 0 : kDivergedStatus;
+  return outcome == "completed" ? 0 : kCfdDivergedStatus;
 }
 
 }  // namespace

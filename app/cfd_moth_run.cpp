@@ -10,22 +10,17 @@
 
 #include "core/atomic_output.h"
 #include "core/csv_writer.h"
+#include "core/constants.h"
 #include "sim/cfd/moth_flow.h"
 #include "sim/cfd/vtk_output.h"
 
 namespace hoverlab::app {
-namespace {
 
-constexpr int kDivergedStatus = 3;
-constexpr double kDeg = 180 / std::numbers::pi;
-
-std::string Padded(long step) {
+std::string FieldsFileName(long step) {
   char name[32];
-  std::snprintf(name, sizeof name, "%06ld", step);
+  std::snprintf(name, sizeof name, "fields_%06ld.vtk", step);
   return name;
 }
-
-}  // namespace
 
 int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, const MothCfdRunOptions& options) {
   const auto run_start = std::chrono::steady_clock::now();
@@ -69,7 +64,7 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
                        "Fz_walls_on_fluid_N",
                        "Pz_fluid_Ns"});
   auto write_fields = [&](long step) {
-    WriteFileAtomically((dir / ("fields_" + Padded(step) + ".vtk")).string(),
+    WriteFileAtomically((dir / FieldsFileName(step)).string(),
                         cfd::VtkRectilinearGrid(grid, flow.solver().state(), c.options.density_kg_m3,
                                                 flow.bodies().CellSolidFlags(), "hoverlab cfd " + c.name));
   };
@@ -101,8 +96,8 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
                       r.loads.body_moment_Nm,
                       p.hinge_m.x(),
                       p.hinge_m.z(),
-                      p.body_pitch_rad * kDeg,
-                      p.stroke_plane_rad * kDeg,
+                      p.body_pitch_rad * kDegPerRad,
+                      p.stroke_plane_rad * kDegPerRad,
                       r.control_torque_Nm,
                       r.flow.cfl,
                       static_cast<double>(r.flow.poisson_cycles),
@@ -115,7 +110,7 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
       std::printf("step %ld t/T %.3f CFL %.3f Poisson %d%s Fz/W %.3f theta_b %.2f deg beta %.2f deg\n", step,
                   r.time_s / period, r.flow.cfl, r.flow.poisson_cycles,
                   r.flow.poisson_converged ? "" : " (not converged)", r.force_N.z() / flow.weight_N(),
-                  p.body_pitch_rad * kDeg, p.stroke_plane_rad * kDeg);
+                  p.body_pitch_rad * kDegPerRad, p.stroke_plane_rad * kDegPerRad);
     if (c.output.fields_every > 0 && step % c.output.fields_every == 0) write_fields(step);
     if (options.progress) options.progress(step, steps);
   }
@@ -152,7 +147,7 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
   std::printf("%s at step %ld (t/T %.3f), %.3g s per wingbeat; wrote %s/forces.csv, summary.json\n", outcome.c_str(),
               flow.solver().state().step, flow.solver().time_s() / period, per_step * steps_per_wingbeat,
               out_dir.c_str());
-  return outcome == "completed" ? 0 : kDivergedStatus;
+  return outcome == "completed" ? 0 : kCfdDivergedStatus;
 }
 
 }  // namespace hoverlab::app

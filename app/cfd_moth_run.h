@@ -8,6 +8,12 @@
 
 namespace hoverlab::app {
 
+// The exit status of a CFD run that went non-finite (a numerical outcome, not bad input).
+inline constexpr int kCfdDivergedStatus = 3;
+
+// The VTK file of the fields at STEP: fields_NNNNNN.vtk.
+std::string FieldsFileName(long step);
+
 // What a caller may add to a run (`hoverlab replay --cfd` draws its progress bar with it).
 struct MothCfdRunOptions {
   std::function<void(long step, long steps)> progress;  // after every step; empty: none

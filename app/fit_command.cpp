@@ -13,6 +13,7 @@
 #include "core/atomic_output.h"
 #include "core/csv_writer.h"
 #include "core/input_error.h"
+#include "core/constants.h"
 #include "fitting/controller_fit.h"
 #include "sim/flight/scenario.h"
 #include "sim/render/line_plot.h"
@@ -20,7 +21,6 @@
 namespace hoverlab::app {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 struct FitArgs {
   std::string scenario_path, kinematics_path, out_dir;
@@ -148,7 +148,7 @@ nlohmann::ordered_json FitJson(const FitArgs& args, const Scenario& scenario, co
       {"G_V_Nm_per_rad", p[kAngleGainStar] * model.angle_gain_scale()},
       {"t_C_s", p[kRateLatencyStar] * model.period_s},
       {"t_V_s", p[kAngleLatencyStar] * model.period_s},
-      {"initial_tilt_rad", p[kInitialTiltDeg] / kDeg},
+      {"initial_tilt_rad", p[kInitialTiltDeg] / kDegPerRad},
       {"pulse_moment_Nm", p[kPulseMomentStar] * model.angle_gain_scale()},
       {"pulse_onset_s", p[kPulseOnsetWingbeats] * model.period_s},
       {"pulse_width_s", p[kPulseWidthWingbeats] * model.period_s},
@@ -208,10 +208,10 @@ LinePlot SeriesFigure(const MeasuredPitch& m, const ControllerFit& fit, double p
   for (std::size_t i = 0; i < m.time_s.size(); ++i) {
     const double x = m.time_s[i] / period_s;
     for (PlotSeries* s : {&body_m, &body_f, &stroke_m, &stroke_f}) s->x.push_back(x);
-    body_m.y.push_back(m.body_pitch_rad[i] * kDeg);
-    body_f.y.push_back(fit.fitted_body_rad[i] * kDeg);
-    stroke_m.y.push_back(m.stroke_plane_rad[i] * kDeg);
-    stroke_f.y.push_back(fit.fitted_stroke_rad[i] * kDeg);
+    body_m.y.push_back(m.body_pitch_rad[i] * kDegPerRad);
+    body_f.y.push_back(fit.fitted_body_rad[i] * kDegPerRad);
+    stroke_m.y.push_back(m.stroke_plane_rad[i] * kDegPerRad);
+    stroke_f.y.push_back(fit.fitted_stroke_rad[i] * kDegPerRad);
   }
   plot.series = {body_m, stroke_m, body_f, stroke_f};
   return plot;
@@ -226,8 +226,8 @@ LinePlot ResidualFigure(const MeasuredPitch& m, const ControllerFit& fit, double
   for (std::size_t i = 0; i < m.time_s.size(); ++i) {
     body.x.push_back(m.time_s[i] / period_s);
     stroke.x.push_back(m.time_s[i] / period_s);
-    body.y.push_back((fit.fitted_body_rad[i] - m.body_pitch_rad[i]) * kDeg);
-    stroke.y.push_back((fit.fitted_stroke_rad[i] - m.stroke_plane_rad[i]) * kDeg);
+    body.y.push_back((fit.fitted_body_rad[i] - m.body_pitch_rad[i]) * kDegPerRad);
+    stroke.y.push_back((fit.fitted_stroke_rad[i] - m.stroke_plane_rad[i]) * kDegPerRad);
   }
   plot.series = {body, stroke};
   return plot;
@@ -298,8 +298,8 @@ int RunFit(const FitArgs& args) {
   WriteCsvHeader(series, {"time_s", "body_pitch_measured_deg", "body_pitch_fitted_deg", "body_pitch_residual_deg",
                           "stroke_plane_measured_deg", "stroke_plane_fitted_deg", "stroke_plane_residual_deg"});
   for (std::size_t i = 0; i < measured.time_s.size(); ++i) {
-    const double bm = measured.body_pitch_rad[i] * kDeg, bf = fit.fitted_body_rad[i] * kDeg;
-    const double sm = measured.stroke_plane_rad[i] * kDeg, sf = fit.fitted_stroke_rad[i] * kDeg;
+    const double bm = measured.body_pitch_rad[i] * kDegPerRad, bf = fit.fitted_body_rad[i] * kDegPerRad;
+    const double sm = measured.stroke_plane_rad[i] * kDegPerRad, sf = fit.fitted_stroke_rad[i] * kDegPerRad;
     WriteCsvRow(series, {measured.start_time_s + measured.time_s[i], bm, bf, bf - bm, sm, sf, sf - sm});
   }
   std::ostream& profiles = outputs.Open((dir / "cost_profiles.csv").string());

@@ -11,6 +11,7 @@
 #include "calib/dltdv_files.h"
 #include "core/atomic_output.h"
 #include "core/input_error.h"
+#include "core/constants.h"
 #include "sim/render/line_plot.h"
 #include "tracking/gap_filling.h"
 #include "tracking/kinematics_files.h"
@@ -29,7 +30,6 @@ struct KinematicsArgs {
   double body_cutoff_hz = -1;
 };
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 Eigen::Vector3d VectorFlag(const std::vector<double>& v, const std::string& flag) {
   if (v.size() != 3) throw InputError(flag + ": expected three numbers x,y,z");
@@ -67,16 +67,16 @@ LinePlot Figure4e(const Kinematics& k, const std::string& title) {
   for (const auto& f : k.frames) {
     const double beat = f.time_s * k.wingbeat_hz;
     body.x.push_back(beat);
-    body.y.push_back(f.body_pitch_rad * kDeg);
+    body.y.push_back(f.body_pitch_rad * kDegPerRad);
     stroke.x.push_back(beat);
-    stroke.y.push_back(f.stroke_plane_rad * kDeg);
+    stroke.y.push_back(f.stroke_plane_rad * kDegPerRad);
     relative.x.push_back(beat);
-    relative.y.push_back((f.stroke_plane_rad - f.body_pitch_rad) * kDeg);
+    relative.y.push_back((f.stroke_plane_rad - f.body_pitch_rad) * kDegPerRad);
   }
   PlotSeries marks{"\\beta{} per half-stroke", {}, {}, "r o"};
   for (const auto& h : k.mean_half_strokes) {
     marks.x.push_back(h.mid_s * k.wingbeat_hz);
-    marks.y.push_back(h.stroke_plane_rad * kDeg);
+    marks.y.push_back(h.stroke_plane_rad * kDegPerRad);
     plot.vertical_marks.push_back(h.start_s * k.wingbeat_hz);
   }
   plot.series = {body, stroke, relative, marks};
@@ -151,7 +151,7 @@ int RunKinematics(const KinematicsArgs& args) {
     ++beta_n;
   }
   std::printf("mean body pitch %.2f deg, mean stroke plane %.2f deg (body low-pass %.1f Hz)\n",
-              pitch_n ? pitch_sum / pitch_n * kDeg : NAN, beta_n ? beta_sum / beta_n * kDeg : NAN, k.body_cutoff_hz);
+              pitch_n ? pitch_sum / pitch_n * kDegPerRad : NAN, beta_n ? beta_sum / beta_n * kDegPerRad : NAN, k.body_cutoff_hz);
   for (const auto& w : k.warnings) std::printf("warning: %s\n", w.c_str());
 
   nlohmann::json summary = {
@@ -170,8 +170,8 @@ int RunKinematics(const KinematicsArgs& args) {
       {"half_strokes", k.half_strokes.size()},
       {"mean_half_strokes", mean_count},
       {"gaps_bridged", k.gaps_bridged},
-      {"mean_body_pitch_deg", pitch_n ? pitch_sum / pitch_n * kDeg : 0.0},
-      {"mean_stroke_plane_deg", beta_n ? beta_sum / beta_n * kDeg : 0.0},
+      {"mean_body_pitch_deg", pitch_n ? pitch_sum / pitch_n * kDegPerRad : 0.0},
+      {"mean_stroke_plane_deg", beta_n ? beta_sum / beta_n * kDegPerRad : 0.0},
       {"hinge_left_in_body_m", {k.hinge_left.hinge_in_body.x(), k.hinge_left.hinge_in_body.y(), k.hinge_left.hinge_in_body.z()}},
       {"hinge_right_in_body_m", {k.hinge_right.hinge_in_body.x(), k.hinge_right.hinge_in_body.y(), k.hinge_right.hinge_in_body.z()}},
       {"flags", "bit 1 body bridged, 2 left tip bridged, 4 right tip bridged, 8 body missing, 16 stroke plane "

@@ -12,6 +12,7 @@
 #include "calib/image_origin.h"
 #include "core/csv.h"
 #include "core/input_error.h"
+#include "core/constants.h"
 #include "sim/flight/scenario.h"
 #include "tracking/lab_frame.h"
 #include "tracking/trial.h"
@@ -21,7 +22,6 @@ namespace hoverlab::app {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 std::map<std::string, std::size_t> Columns(const CsvTable& table, const std::vector<std::string>& needed) {
   std::map<std::string, std::size_t> column;
@@ -70,8 +70,8 @@ std::vector<FlightSample> ReadSimulatedSamples(const std::string& path) {
     s.time_s = row[column.at("t_s")];
     s.hinge_x_m = row[column.at("x_h_m")];
     s.hinge_z_m = row[column.at("z_h_m")];
-    s.body_pitch_rad = row[column.at("body_pitch_deg")] / kDeg;
-    s.stroke_plane_rad = row[column.at("stroke_plane_deg")] / kDeg;
+    s.body_pitch_rad = row[column.at("body_pitch_deg")] / kDegPerRad;
+    s.stroke_plane_rad = row[column.at("stroke_plane_deg")] / kDegPerRad;
     samples.push_back(s);
   }
   if (samples.size() < 2) throw InputError::In(path, "fewer than two samples");
@@ -87,8 +87,8 @@ std::vector<FlightSample> ReadCfdSamples(const std::string& path) {
     s.time_s = row[column.at("t_s")];
     s.hinge_x_m = row[column.at("hinge_x_m")];
     s.hinge_z_m = row[column.at("hinge_z_m")];
-    s.body_pitch_rad = row[column.at("body_pitch_deg")] / kDeg;
-    s.stroke_plane_rad = row[column.at("stroke_plane_deg")] / kDeg;
+    s.body_pitch_rad = row[column.at("body_pitch_deg")] / kDegPerRad;
+    s.stroke_plane_rad = row[column.at("stroke_plane_deg")] / kDegPerRad;
     samples.push_back(s);
   }
   if (samples.empty()) throw InputError::In(path, "no steps");
@@ -117,9 +117,9 @@ LinePlot ComparisonFigure(const std::string& kinematics_csv, const std::vector<F
   }
   for (const FlightSample& s : simulated) {
     body_s.x.push_back(s.time_s / period_s);
-    body_s.y.push_back(s.body_pitch_rad * kDeg + body_offset);
+    body_s.y.push_back(s.body_pitch_rad * kDegPerRad + body_offset);
     stroke_s.x.push_back(s.time_s / period_s);
-    stroke_s.y.push_back(s.stroke_plane_rad * kDeg + stroke_offset);
+    stroke_s.y.push_back(s.stroke_plane_rad * kDegPerRad + stroke_offset);
   }
   plot.series = {body_m, stroke_m, body_s, stroke_s};
   if (!cfd.empty()) {
@@ -129,9 +129,9 @@ LinePlot ComparisonFigure(const std::string& kinematics_csv, const std::vector<F
     PlotSeries body_c{"body, CFD", {}, {}, "c|2"}, stroke_c{"stroke plane, CFD", {}, {}, "m|2"};
     for (const FlightSample& s : cfd) {
       body_c.x.push_back(s.time_s / period_s);
-      body_c.y.push_back(s.body_pitch_rad * kDeg + body_offset);
+      body_c.y.push_back(s.body_pitch_rad * kDegPerRad + body_offset);
       stroke_c.x.push_back(s.time_s / period_s);
-      stroke_c.y.push_back(s.stroke_plane_rad * kDeg + stroke_offset);
+      stroke_c.y.push_back(s.stroke_plane_rad * kDegPerRad + stroke_offset);
     }
     plot.series.push_back(body_c);
     plot.series.push_back(stroke_c);

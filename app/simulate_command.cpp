@@ -10,6 +10,7 @@
 #include "app/commands.h"
 #include "core/atomic_output.h"
 #include "core/csv_writer.h"
+#include "core/constants.h"
 #include "sim/flight/flight_run.h"
 #include "sim/flight/linearisation.h"
 #include "sim/flight/scenario.h"
@@ -19,7 +20,6 @@
 namespace hoverlab::app {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 struct SimulateArgs {
   std::string scenario_path, out_dir, model_path, derivatives_path;
@@ -37,11 +37,11 @@ LinePlot PitchFigure(const FlightRun& run, double period_s, const std::string& t
   for (const FlightSample& s : run.samples) {
     const double beat = s.time_s / period_s;
     body.x.push_back(beat);
-    body.y.push_back(s.body_pitch_rad * kDeg);
+    body.y.push_back(s.body_pitch_rad * kDegPerRad);
     stroke.x.push_back(beat);
-    stroke.y.push_back(s.stroke_plane_rad * kDeg);
+    stroke.y.push_back(s.stroke_plane_rad * kDegPerRad);
     relative.x.push_back(beat);
-    relative.y.push_back((s.stroke_plane_rad - s.body_pitch_rad) * kDeg);
+    relative.y.push_back((s.stroke_plane_rad - s.body_pitch_rad) * kDegPerRad);
   }
   plot.series = {body, stroke, relative};
   return plot;
@@ -109,8 +109,8 @@ int RunSimulate(const SimulateArgs& args) {
       {"wing_com_in_stroke_plane_m", {model.wing_com_in_stroke_plane_m.x(), model.wing_com_in_stroke_plane_m.y()}},
       {"body_inertia_kg_m2", model.body_inertia_kg_m2},
       {"wing_pair_inertia_kg_m2", model.wing_inertia_kg_m2},
-      {"body_pitch0_deg", model.body_pitch0_rad * kDeg},
-      {"stroke_plane0_deg", model.stroke_plane0_rad * kDeg},
+      {"body_pitch0_deg", model.body_pitch0_rad * kDegPerRad},
+      {"stroke_plane0_deg", model.stroke_plane0_rad * kDegPerRad},
       {"trim_force_in_stroke_plane_N",
        {model.trim_force_in_stroke_plane_N.x(), model.trim_force_in_stroke_plane_N.y()}},
       {"trim_moment_Nm", model.trim_moment_Nm},
@@ -119,16 +119,16 @@ int RunSimulate(const SimulateArgs& args) {
       {"derivatives_file_trim_moment_Nm", derivatives.trim_moment_Nm}};
   summary["controller_si"] = {
       {"G_C_Nm_s_per_rad", gains.G_C}, {"G_V_Nm_per_rad", gains.G_V}, {"t_C_s", gains.t_C_s}, {"t_V_s", gains.t_V_s}};
-  summary["peak_tilt_deg"] = run.peak_tilt_rad * kDeg;
-  summary["peak_body_tilt_deg"] = run.peak_body_tilt_rad * kDeg;
+  summary["peak_tilt_deg"] = run.peak_tilt_rad * kDegPerRad;
+  summary["peak_body_tilt_deg"] = run.peak_body_tilt_rad * kDegPerRad;
   summary["diverged"] = run.diverged;
   summary["diverged_at_wingbeats"] =
       run.diverged ? nlohmann::ordered_json(run.diverged_at_s / model.period_s) : nullptr;
   summary["growth_rate_per_s"] = root.growth_rate_per_s();
   summary["rightmost_root_frequency_hz"] = root.root.imag() / (2 * std::numbers::pi);
   summary["root_refined"] = root.refined;
-  summary["body_pitch_change_deg"] = {body_lo * kDeg, body_hi * kDeg};
-  summary["stroke_plane_change_deg"] = {stroke_lo * kDeg, stroke_hi * kDeg};
+  summary["body_pitch_change_deg"] = {body_lo * kDegPerRad, body_hi * kDegPerRad};
+  summary["stroke_plane_change_deg"] = {stroke_lo * kDegPerRad, stroke_hi * kDegPerRad};
   summary["rms_control_torque_Nm"] = rms_control;
   summary["rms_aero_moment_change_Nm"] = rms_aero;
   summary["control_over_aero_moment_change"] = rms_aero > 0 ? rms_control / rms_aero : 0.0;
@@ -142,8 +142,8 @@ int RunSimulate(const SimulateArgs& args) {
   WriteCsvHeader(series, {"t_s", "t_over_T", "x_h_m", "z_h_m", "body_pitch_deg", "stroke_plane_deg",
                           "stroke_plane_rel_body_deg", "u_m_s", "w_m_s", "T_C_Nm", "M_a_Nm"});
   for (const FlightSample& s : run.samples) {
-    WriteCsvRow(series, {s.time_s, s.time_s / model.period_s, s.hinge_x_m, s.hinge_z_m, s.body_pitch_rad * kDeg,
-                         s.stroke_plane_rad * kDeg, (s.stroke_plane_rad - s.body_pitch_rad) * kDeg, s.u_m_s, s.w_m_s,
+    WriteCsvRow(series, {s.time_s, s.time_s / model.period_s, s.hinge_x_m, s.hinge_z_m, s.body_pitch_rad * kDegPerRad,
+                         s.stroke_plane_rad * kDegPerRad, (s.stroke_plane_rad - s.body_pitch_rad) * kDegPerRad, s.u_m_s, s.w_m_s,
                          s.control_torque_Nm, s.aero_moment_Nm});
   }
   // Cycle means (trapezoidal, stability_measure.h) of the same signals.
@@ -159,8 +159,8 @@ int RunSimulate(const SimulateArgs& args) {
   WriteCsvHeader(cycles, {"wingbeat", "t_mid_over_T", "body_pitch_deg", "stroke_plane_deg", "stroke_plane_rel_body_deg",
                           "T_C_Nm", "M_a_Nm"});
   for (std::size_t n = 0; n < body.means().size(); ++n) {
-    WriteCsvRow(cycles, {double(n), double(n) + 0.5, body.means()[n] * kDeg, stroke.means()[n] * kDeg,
-                         (stroke.means()[n] - body.means()[n]) * kDeg, control.means()[n], aero.means()[n]});
+    WriteCsvRow(cycles, {double(n), double(n) + 0.5, body.means()[n] * kDegPerRad, stroke.means()[n] * kDegPerRad,
+                         (stroke.means()[n] - body.means()[n]) * kDegPerRad, control.means()[n], aero.means()[n]});
   }
   outputs.Open((dir / "summary.json").string()) << summary.dump(2) << '\n';
   const std::string name =
@@ -172,7 +172,7 @@ int RunSimulate(const SimulateArgs& args) {
   std::printf("%s: %s controller, %d steps of %.3g T\n", args.scenario_path.c_str(),
               ControllerTypeName(scenario.controller.type).c_str(), run.steps, 1.0 / scenario.steps_per_wingbeat);
   std::printf("peak stroke-plane tilt %.3f deg, body %.3f deg; growth rate %.4g /s (rightmost root, %s)\n",
-              run.peak_tilt_rad * kDeg, run.peak_body_tilt_rad * kDeg, root.growth_rate_per_s(),
+              run.peak_tilt_rad * kDegPerRad, run.peak_body_tilt_rad * kDegPerRad, root.growth_rate_per_s(),
               root.refined ? "refined" : "collocation only");
   if (run.diverged) std::printf("diverged at t/T = %.3f\n", run.diverged_at_s / model.period_s);
   std::printf("wrote %s/{timeseries.csv,cycles.csv,summary.json,pitch.png,torques.png}\n", args.out_dir.c_str());

@@ -17,6 +17,7 @@
 #include "core/atomic_output.h"
 #include "core/csv_writer.h"
 #include "core/input_error.h"
+#include "core/constants.h"
 #include "sim/flight/map_agreement.h"
 #include "sim/flight/scenario.h"
 #include "sim/flight/sweep.h"
@@ -25,7 +26,6 @@
 namespace hoverlab::app {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr double kThresholdDeg = 20.0;  // the study's bifurcation (MODEL.md)
 
 std::string Short(double v) {
@@ -60,7 +60,7 @@ HeatMap TiltFigure(const SweepMap& map, const SweepOptions& options, const Contr
   figure.x = map.x;
   figure.y = map.y;
   for (const SweepCell& cell : map.cells) {
-    figure.values.push_back(cell.diverged ? NAN : cell.peak_tilt_rad * kDeg);  // diverged: top colour
+    figure.values.push_back(cell.diverged ? NAN : cell.peak_tilt_rad * kDegPerRad);  // diverged: top colour
   }
   figure.value_min = 0;
   figure.value_max = 2 * kThresholdDeg;
@@ -112,7 +112,7 @@ int RunSweepCommand(const SweepArgs& args) {
   const double seconds = bar.elapsed_s();
 
   AgreementOptions agreement_options;
-  agreement_options.tilt_threshold_rad = kThresholdDeg / kDeg;
+  agreement_options.tilt_threshold_rad = kThresholdDeg / kDegPerRad;
   agreement_options.duration_s = scenario.duration_wingbeats * model.period_s;
   agreement_options.initial_tilt_rad = perturbation.initial_tilt_rad;
   const MapAgreement agreement = CompareWithRoots(map, agreement_options);
@@ -155,7 +155,7 @@ int RunSweepCommand(const SweepArgs& args) {
   for (const SweepCell& cell : map.cells) {
     WriteCsvRow(csv,
                 {cell.controller.G_C_star, cell.controller.G_V_star, cell.controller.t_C_star, cell.controller.t_V_star,
-                 cell.peak_tilt_rad * kDeg, cell.diverged ? 1.0 : 0.0, cell.growth_rate_per_s});
+                 cell.peak_tilt_rad * kDegPerRad, cell.diverged ? 1.0 : 0.0, cell.growth_rate_per_s});
   }
   outputs.Open((dir / "map.json").string()) << summary.dump(2) << '\n';
   const std::string title = gains ? "peak stroke-plane tilt (deg), t_C^* = " + Short(scenario.controller.t_C_star) +

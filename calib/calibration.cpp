@@ -28,8 +28,6 @@ struct ReprojectionResidual {
   }
 };
 
-bool Seen(const Eigen::Vector2d& uv) { return std::isfinite(uv.x()) && std::isfinite(uv.y()); }
-
 void CheckGeometry(const std::vector<Eigen::Vector3d>& points, double coplanar_tolerance) {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const auto& p : points) mean += p;

@@ -12,8 +12,12 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
 
 namespace hoverlab {
+
+// Whether a camera saw an image point: DLTdv writes NaN for both coordinates where it did not.
+inline bool Seen(const Eigen::Vector2d& uv) { return std::isfinite(uv.x()) && std::isfinite(uv.y()); }
 
 struct DltCamera {
   std::array<double, 11> L{};  // L1..L11 stored as L[0]..L[10]

@@ -3,12 +3,9 @@
 #include <cassert>
 #include <cmath>
 
+#include "calib/dlt.h"
+
 namespace hoverlab {
-namespace {
-
-bool Seen(const Eigen::Vector2d& uv) { return !std::isnan(uv.x()) && !std::isnan(uv.y()); }
-
-}  // namespace
 
 PointTracks2d ApplySubframeOffsets(const PointTracks2d& tracks, const std::vector<std::vector<double>>& offsets) {
   assert(static_cast<int>(offsets.size()) == tracks.num_frames);

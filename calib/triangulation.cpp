@@ -8,8 +8,6 @@
 namespace hoverlab {
 namespace {
 
-bool Seen(const Eigen::Vector2d& uv) { return !std::isnan(uv.x()) && !std::isnan(uv.y()); }
-
 // Σ over seen cameras of the squared reprojection error.
 double SumSquaredReprojection(std::span<const DltCamera> cameras, std::span<const Eigen::Vector2d> uv_px,
                               const Eigen::Vector3d& x) {

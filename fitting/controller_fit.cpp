@@ -11,11 +11,11 @@
 #include <random>
 
 #include "core/input_error.h"
+#include "core/constants.h"
 
 namespace hoverlab {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // The study's map ranges (MODEL.md, Figs. 9 and 13): an interval wider than this says nothing.
 constexpr std::array<double, 4> kIdentifiableWidth{0.29, 4.35, 1.0, 20.0};
@@ -62,8 +62,8 @@ struct PitchResiduals {
     if (!SimulatePitch(*model, p, steps_per_wingbeat, measured->time_s, body.data(), stroke.data())) return false;
     for (std::size_t k = 0; k < rows.size(); ++k) {
       const ResidualRow& row = rows[k];
-      const T difference_deg = row.stroke ? (stroke[row.sample] - measured->stroke_plane_rad[row.sample]) * kDeg
-                                          : (body[row.sample] - measured->body_pitch_rad[row.sample]) * kDeg;
+      const T difference_deg = row.stroke ? (stroke[row.sample] - measured->stroke_plane_rad[row.sample]) * kDegPerRad
+                                          : (body[row.sample] - measured->body_pitch_rad[row.sample]) * kDegPerRad;
       residuals[k] = row.weight * Robust(difference_deg, loss, loss_scale_deg);
     }
     return true;
@@ -176,6 +176,8 @@ bool PitchFitProblem::Evaluate(const FitVector& p, std::vector<double>* residual
   return ok;
 }
 
+namespace {
+
 class ControllerFitter {
  public:
   ControllerFitter(const ReducedModel& model, const MeasuredPitch& measured, const ControllerFitOptions& options)
@@ -280,8 +282,6 @@ class ControllerFitter {
   FitVector bounds_low_, bounds_high_;
 };
 
-namespace {
-
 std::vector<double> Nodes(int count, double max) {
   std::vector<double> nodes(std::max(count, 1), 0.0);
   for (int k = 0; k < count; ++k) nodes[k] = count == 1 ? 0.0 : max * k / (count - 1);
@@ -315,7 +315,7 @@ double Rms(const std::vector<double>& fitted, const std::vector<double>& measure
     const double r = fitted[i] - measured[i];
     if (std::isfinite(r)) sum += r * r, ++n;
   }
-  return n ? std::sqrt(sum / n) * kDeg : kNaN;
+  return n ? std::sqrt(sum / n) * kDegPerRad : kNaN;
 }
 
 double Percentile(std::vector<double> values, double q) {

@@ -5,13 +5,13 @@
 #include <cmath>
 #include <limits>
 
+#include "core/constants.h"
 #include "core/input_error.h"
 #include "tracking/gap_filling.h"
 
 namespace hoverlab {
 namespace {
 
-constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
 // Least-squares quadratic through (k − center, y_k) for k in [center − w, center + w] where
 // finite; returns false with fewer than 5 samples.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/constants.h"
 #include "core/input_error.h"
 #include "tracking/gap_filling.h"
 #include "tracking/lab_frame.h"
@@ -12,7 +13,6 @@
 namespace hoverlab {
 namespace {
 
-constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
 bool AnyFinite(const std::vector<Eigen::Vector3d>& track) {
   for (const auto& x : track) {

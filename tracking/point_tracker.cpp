@@ -7,18 +7,16 @@
 #include <opencv2/imgproc.hpp>
 
 #include "calib/triangulation.h"
+#include "core/constants.h"
 #include "core/input_error.h"
 #include "tracking/wingtip_finder.h"
 
 namespace hoverlab {
 namespace {
 
-constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 // A template cut at a seed counts as placed by this many cameras: better reconstructions never
 // replace it (only the others rejecting its matches do).
 constexpr int kSeeded = 1000;
-
-bool Seen(const Eigen::Vector2d& uv) { return std::isfinite(uv.x()) && std::isfinite(uv.y()); }
 
 // One camera's frame as the tracker sees it: grey in [0, 1], with the background level (the
 // median: most of a frame is background) and the bright level (the 99.9th percentile).
@@ -90,15 +88,6 @@ double ParabolaPeak(double a, double b, double c) {
   return std::clamp(0.5 * (a - c) / denominator, -1.0, 1.0);
 }
 
-// Pixel centre (x, y) 0-based ↔ DLTdv (u, v) = (x + 1, y + 1).
-Eigen::Vector2d ToDltdv(double x, double y) { return {x + 1, y + 1}; }
-
-cv::Rect Window(const cv::Mat& image, const Eigen::Vector2d& center_uv, int half) {
-  const int cx = static_cast<int>(std::lround(center_uv.x() - 1)),
-            cy = static_cast<int>(std::lround(center_uv.y() - 1));
-  return cv::Rect(cx - half, cy - half, 2 * half + 1, 2 * half + 1) & cv::Rect(0, 0, image.cols, image.rows);
-}
-
 // A template: the patch around the point's nearest pixel, and where the point lies in it.
 struct Template {
   cv::Mat patch;
@@ -106,7 +95,7 @@ struct Template {
 };
 
 std::optional<Template> CutTemplate(const cv::Mat& image, const Eigen::Vector2d& uv, int half) {
-  const cv::Rect r = Window(image, uv, half);
+  const cv::Rect r = PixelWindow(image, uv, half);
   if (r.width != 2 * half + 1 || r.height != 2 * half + 1) return std::nullopt;
   const Eigen::Vector2d centre = ToDltdv(r.x + half, r.y + half);
   return Template{image(r).clone(), uv - centre};
@@ -115,7 +104,7 @@ std::optional<Template> CutTemplate(const cv::Mat& image, const Eigen::Vector2d&
 // NCC of the patch at UV in IMAGE with the same pixels in OTHER (0 for a flat patch: nothing
 // there to track).
 double SamePlaceCorrelation(const cv::Mat& image, const cv::Mat& other, const Eigen::Vector2d& uv, int half) {
-  const cv::Rect r = Window(image, uv, half);
+  const cv::Rect r = PixelWindow(image, uv, half);
   if (r.width != 2 * half + 1 || r.height != 2 * half + 1) return 0;
   cv::Scalar mean_a, sd_a, mean_b, sd_b;
   cv::meanStdDev(image(r), mean_a, sd_a);
@@ -130,7 +119,7 @@ double SamePlaceCorrelation(const cv::Mat& image, const cv::Mat& other, const Ei
 std::optional<std::pair<Eigen::Vector2d, double>> MatchTemplate(const cv::Mat& image, const Template& templ,
                                                                 const Eigen::Vector2d& center_uv, int search_half) {
   const int t = templ.patch.cols / 2;
-  const cv::Rect window = Window(image, center_uv, search_half + t);
+  const cv::Rect window = PixelWindow(image, center_uv, search_half + t);
   if (window.width <= templ.patch.cols + 2 || window.height <= templ.patch.rows + 2) return std::nullopt;
   cv::Mat score;
   cv::matchTemplate(image(window), templ.patch, score, cv::TM_CCOEFF_NORMED);

@@ -7,15 +7,6 @@
 namespace hoverlab {
 namespace {
 
-// Pixel centre (x, y) 0-based ↔ DLTdv (u, v) = (x + 1, y + 1).
-Eigen::Vector2d ToDltdv(int x, int y) { return {x + 1.0, y + 1.0}; }
-
-cv::Rect Window(const cv::Mat& image, const Eigen::Vector2d& center_uv, int half) {
-  const int cx = static_cast<int>(std::lround(center_uv.x() - 1)),
-            cy = static_cast<int>(std::lround(center_uv.y() - 1));
-  return cv::Rect(cx - half, cy - half, 2 * half + 1, 2 * half + 1) & cv::Rect(0, 0, image.cols, image.rows);
-}
-
 constexpr double kCapDepthPx = 2.0;      // s₀ = s_farthest − this
 constexpr double kLevelDepthPx = 5.0;    // the wing's own grey from lit pixels this deep ...
 constexpr double kCapHalfWidthPx = 5.0;  // ... and at most this far across d
@@ -23,10 +14,16 @@ constexpr float kNoiseCoverage = 0.05f;  // lower coverage is sensor noise on th
 
 }  // namespace
 
+cv::Rect PixelWindow(const cv::Mat& image, const Eigen::Vector2d& center_uv, int half) {
+  const int cx = static_cast<int>(std::lround(center_uv.x() - 1)),
+            cy = static_cast<int>(std::lround(center_uv.y() - 1));
+  return cv::Rect(cx - half, cy - half, 2 * half + 1, 2 * half + 1) & cv::Rect(0, 0, image.cols, image.rows);
+}
+
 std::optional<Eigen::Vector2d> FindWingtip(const WingtipImage& image, const Eigen::Vector2d& center_uv, int search_half,
                                            const Eigen::Vector2d& body_uv, double threshold_fraction) {
   const cv::Mat& grey = *image.grey;
-  const cv::Rect window = Window(grey, center_uv, search_half);
+  const cv::Rect window = PixelWindow(grey, center_uv, search_half);
   const float threshold = image.background + static_cast<float>(threshold_fraction) * (image.peak - image.background);
   double farthest = -1;
   Eigen::Vector2d farthest_uv = Eigen::Vector2d::Zero();
@@ -69,7 +66,7 @@ std::optional<Eigen::Vector2d> FindWingtip(const WingtipImage& image, const Eige
 
   // Coverage moments over the cap s ≥ s₀ (s measured from the farthest lit pixel's centre).
   double mass = 0, s_sum = 0, across_sum = 0;
-  const cv::Rect cap = Window(grey, farthest_uv, static_cast<int>(kCapHalfWidthPx) + 1);
+  const cv::Rect cap = PixelWindow(grey, farthest_uv, static_cast<int>(kCapHalfWidthPx) + 1);
   for (int y = cap.y; y < cap.y + cap.height; ++y) {
     const float* row = grey.ptr<float>(y);
     for (int x = cap.x; x < cap.x + cap.width; ++x) {

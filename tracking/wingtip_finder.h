@@ -21,6 +21,12 @@
 
 namespace hoverlab {
 
+// Pixel centre (x, y), 0-based, in DLTdv pixels: (u, v) = (x + 1, y + 1).
+inline Eigen::Vector2d ToDltdv(double x, double y) { return {x + 1, y + 1}; }
+
+// The (2 HALF + 1)² pixels around the pixel nearest the DLTdv point CENTER_UV, clipped to IMAGE.
+cv::Rect PixelWindow(const cv::Mat& image, const Eigen::Vector2d& center_uv, int half);
+
 struct WingtipImage {
   const cv::Mat* grey = nullptr;  // CV_32F, in [0, 1]
   float background = 0;           // the background's grey

@@ -4,13 +4,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/constants.h"
 #include "sim/model/mass_properties.h"
 
 namespace hoverlab {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180;
 
 Eigen::Vector3d Mirror(Eigen::Vector3d v, double side) {
   v.y() *= side;
@@ -31,8 +31,8 @@ StripGeometry Strip(const WingDescription& wing, const WingPose& pose, double r,
 
 }  // namespace
 
-double LiftCoefficientDickinson1999(double alpha_deg) { return 0.225 + 1.58 * std::sin((2.13 * alpha_deg - 7.20) * kDeg); }
-double DragCoefficientDickinson1999(double alpha_deg) { return 1.92 - 1.55 * std::cos((2.04 * alpha_deg - 9.82) * kDeg); }
+double LiftCoefficientDickinson1999(double alpha_deg) { return 0.225 + 1.58 * std::sin((2.13 * alpha_deg - 7.20) * kRadPerDeg); }
+double DragCoefficientDickinson1999(double alpha_deg) { return 1.92 - 1.55 * std::cos((2.04 * alpha_deg - 9.82) * kRadPerDeg); }
 double RotationalCoefficientSaneDickinson2002(double x0) { return kPi * (0.75 - x0); }
 
 PoseFunction ModelPose(const MothModel& model) {
@@ -97,7 +97,7 @@ WingLoads WingLoadsAt(const MothModel& model, const PoseFunction& pose, double t
       const double speed = in.v_perp.norm();
       const Eigen::Vector3d drag_direction = -in.v_perp / speed;
       if (options.translational) {
-        const double alpha_deg = in.alpha / kDeg;
+        const double alpha_deg = in.alpha / kRadPerDeg;
         force_axis += 0.5 * rho * speed * speed * c * dr *
                       (LiftCoefficientDickinson1999(alpha_deg) * in.lift_direction +
                        DragCoefficientDickinson1999(alpha_deg) * drag_direction);

@@ -5,17 +5,17 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/constants.h"
 #include "sim/flight/linearisation.h"
 #include "tests/flight/default_moth.h"
 
 namespace hoverlab {
 namespace {
 
-constexpr double kDeg = 180 / std::numbers::pi;
 
 Perturbation<double> Tilt(double degrees) {
   Perturbation<double> p;
-  p.initial_tilt_rad = degrees / kDeg;
+  p.initial_tilt_rad = degrees / kDegPerRad;
   return p;
 }
 
@@ -24,14 +24,14 @@ TEST(FlightRunTest, DefaultMothIsUnstableOpenLoopAndStableWithTheIdealisedContro
   FlightRunOptions options;
   const FlightRun open = RunFlight(model, {ControllerType::kOpenLoop}, Tilt(10), options);
   EXPECT_TRUE(open.diverged);
-  EXPECT_GT(open.peak_tilt_rad * kDeg, 90.0);  // past the cap, not clipped to it
+  EXPECT_GT(open.peak_tilt_rad * kDegPerRad, 90.0);  // past the cap, not clipped to it
   EXPECT_LT(open.diverged_at_s, 20 * model.period_s);
   const FlightRun ideal = RunFlight(model, {ControllerType::kIdealised}, Tilt(10), options);
   EXPECT_FALSE(ideal.diverged);
   EXPECT_EQ(ideal.peak_tilt_rad, 0.0);  // the stroke plane is held
   // The body swings like a pendulum below the hinge, within the initial tilt's reach.
-  EXPECT_LT(ideal.peak_body_tilt_rad * kDeg, 20.0);
-  EXPECT_GT(ideal.peak_body_tilt_rad * kDeg, 5.0);
+  EXPECT_LT(ideal.peak_body_tilt_rad * kDegPerRad, 20.0);
+  EXPECT_GT(ideal.peak_body_tilt_rad * kDegPerRad, 5.0);
   // The linearisations say the same, with margins far beyond the roots' round-off.
   EXPECT_GT(RightmostRoot(LinearisedClosedLoop(model, {ControllerType::kOpenLoop})).growth_rate_per_s(), 1.0);
   EXPECT_LT(RightmostRoot(LinearisedClosedLoop(model, {ControllerType::kIdealised})).growth_rate_per_s(), -0.1);
@@ -50,8 +50,8 @@ TEST(FlightRunTest, HalvingTheStepChangesTheStabilityMeasureByLessThanATenthOfAD
   for (const ControllerSettings& c : cells) {
     const FlightRun a = RunFlight(model, c, Tilt(10), coarse), b = RunFlight(model, c, Tilt(10), fine);
     ASSERT_FALSE(a.diverged || b.diverged) << c.G_C_star << " " << c.G_V_star;
-    EXPECT_LT(std::abs(a.peak_tilt_rad - b.peak_tilt_rad) * kDeg, 0.1);
-    EXPECT_LT(std::abs(a.peak_body_tilt_rad - b.peak_body_tilt_rad) * kDeg, 0.1);
+    EXPECT_LT(std::abs(a.peak_tilt_rad - b.peak_tilt_rad) * kDegPerRad, 0.1);
+    EXPECT_LT(std::abs(a.peak_body_tilt_rad - b.peak_body_tilt_rad) * kDegPerRad, 0.1);
   }
 }
 
@@ -65,7 +65,7 @@ TEST(FlightRunTest, RecordsEveryNodeAndEveryWingbeat) {
   EXPECT_EQ(run.steps, 80);
   EXPECT_EQ(run.stroke_plane_means_rad.size(), 4u);
   EXPECT_DOUBLE_EQ(run.samples.back().time_s, 4 * model.period_s);
-  EXPECT_DOUBLE_EQ(run.samples.front().body_pitch_rad, model.body_pitch0_rad + 3 / kDeg);
+  EXPECT_DOUBLE_EQ(run.samples.front().body_pitch_rad, model.body_pitch0_rad + 3 / kDegPerRad);
   EXPECT_FALSE(run.diverged);
   EXPECT_TRUE(std::isnan(run.diverged_at_s));
 }

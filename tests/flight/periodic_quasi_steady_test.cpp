@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/constants.h"
 #include "sim/flight/flight_run.h"
 #include "sim/flight/scenario.h"
 #include "tests/support/temp_dir.h"
@@ -12,7 +13,6 @@
 namespace hoverlab {
 namespace {
 
-constexpr double kDeg = 180 / std::numbers::pi;
 
 Scenario Hover(const std::string& aerodynamics, const std::string& controller) {
   testing::TempDir dir;
@@ -52,10 +52,10 @@ TEST(PeriodicQuasiSteadyTest, TheWingbeatShakesTheBodyAndTheStepIsConverged) {
     lo = std::min(lo, s.body_pitch_rad);
     hi = std::max(hi, s.body_pitch_rad);
   }
-  EXPECT_GT((hi - lo) * kDeg, 0.5);
+  EXPECT_GT((hi - lo) * kDegPerRad, 0.5);
   scenario.steps_per_wingbeat = 400;
   const FlightRun fine = RunFlight(model, scenario.controller, scenario.PerturbationInSi(model.period_s), scenario.RunOptions());
-  EXPECT_NEAR(fine.samples.back().body_pitch_rad * kDeg, run.samples.back().body_pitch_rad * kDeg, 0.1);
+  EXPECT_NEAR(fine.samples.back().body_pitch_rad * kDegPerRad, run.samples.back().body_pitch_rad * kDegPerRad, 0.1);
   const Scenario linear = Hover("linearised", "idealised");
   const FlightRun still = RunFlight(LoadScenarioModel(linear), linear.controller, linear.PerturbationInSi(model.period_s),
                                     linear.RunOptions());

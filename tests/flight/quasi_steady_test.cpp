@@ -5,10 +5,11 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/constants.h"
+
 namespace hoverlab {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180;
 
 const MothModel& Model() {
   static const MothModel model = LoadMothModel(std::string(HOVERLAB_DATA_DIR) + "/moth/manduca.json");
@@ -38,7 +39,7 @@ TEST(QuasiSteadyTest, ASteadilyRevolvingWingReturnsTheCoefficients) {
   }
   const double q = 0.5 * Model().air_density_kg_m3 * omega * omega * sum_c_r2;
   for (double alpha_deg : {10.0, 30.0, 45.0, 70.0}) {
-    const PoseFunction revolve = [&](double t) { return WingPose{omega * t, 0.0, alpha_deg * kDeg}; };
+    const PoseFunction revolve = [&](double t) { return WingPose{omega * t, 0.0, alpha_deg * kRadPerDeg}; };
     const WingLoads loads = WingLoadsAt(Model(), revolve, 0.0, BodyMotion{}, +1, options);
     // At φ = 0 the wing moves along +x_s: lift is +z_s, drag −x_s. Rotational and added-mass
     // terms vanish for a steady revolution, so all terms on must still give the fits.
@@ -79,7 +80,7 @@ TEST(QuasiSteadyTest, AddedMassOfAHeavingPlate) {
 TEST(QuasiSteadyTest, PitchingUpWhileTranslatingAddsLift) {
   const double omega = 30.0;
   auto lift = [&](double pitch_rate) {
-    const PoseFunction pose = [&](double t) { return WingPose{omega * t, 0.0, 40 * kDeg + pitch_rate * t}; };
+    const PoseFunction pose = [&](double t) { return WingPose{omega * t, 0.0, 40 * kRadPerDeg + pitch_rate * t}; };
     QuasiSteadyOptions options;
     options.added_mass = false;
     return WingLoadsAt(Model(), pose, 0.0, BodyMotion{}, +1, options).force_N.z();

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/constants.h"
 #include "sim/flight/linearisation.h"
 #include "sim/flight/map_agreement.h"
 #include "tests/flight/default_moth.h"
@@ -12,11 +13,10 @@
 namespace hoverlab {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180;
 
 Perturbation<double> Tilt10() {
   Perturbation<double> p;
-  p.initial_tilt_rad = 10 * kDeg;
+  p.initial_tilt_rad = 10 * kRadPerDeg;
   return p;
 }
 
@@ -117,7 +117,7 @@ void ExpectAgreement(SweepVariables vary) {
   const SweepMap map = RunSweep(model, {ControllerType::kNeurosensory, 0.2, 0.1, 0.1, 1}, Tilt10(), run, options);
   AgreementOptions agreement_options;
   agreement_options.duration_s = run.duration_wingbeats * model.period_s;
-  agreement_options.initial_tilt_rad = 10 * kDeg;
+  agreement_options.initial_tilt_rad = 10 * kRadPerDeg;
   const MapAgreement a = CompareWithRoots(map, agreement_options);
   EXPECT_EQ(a.cells, 1600);
   EXPECT_GT(a.cells_away, 1200);  // the rule leaves most of the map in

@@ -11,7 +11,7 @@
 namespace hoverlab {
 namespace {
 
-const MothModel& Model() {
+const MothModel& RenderedMoth() {
   static const MothModel model = LoadMothModel(std::string(HOVERLAB_DATA_DIR) + "/moth/manduca_trimmed.json");
   return model;
 }
@@ -65,7 +65,7 @@ TEST(OsmesaRendererTest, SilhouetteFollowsTheDltToAQuarterPixelAcrossTheImage) {
     rig.pinholes[c].principal_distance_px *= 3;
     rig.cameras[c] = DltFromPinhole(rig.pinholes[c]);
   }
-  const MothMeshes meshes = MakeMothMeshes(Model());
+  const MothMeshes meshes = MakeMothMeshes(RenderedMoth());
   const int w = 1024, h = 1024;
   OsmesaRenderer renderer(w, h);
   const RenderStyle style;
@@ -73,7 +73,7 @@ TEST(OsmesaRendererTest, SilhouetteFollowsTheDltToAQuarterPixelAcrossTheImage) {
   int checked = 0, foreground = 0;
   for (const Eigen::Vector3d& hinge : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.04, 0.03, 0.03),
                                        Eigen::Vector3d(-0.04, -0.03, -0.03)}) {
-    const Scene scene = BuildMothScene(Model(), meshes, MothPose{hinge, 0.6, 0.35, 0.013});
+    const Scene scene = BuildMothScene(RenderedMoth(), meshes, MothPose{hinge, 0.6, 0.35, 0.013});
     for (const DltCamera& dlt : rig.cameras) {
       const GreyImage image = renderer.Render(scene, GlCameraFromDlt(dlt, w, h, hinge), style);
       const ProjectedCoverage coverage = Project(scene, dlt, w, h);
@@ -94,11 +94,11 @@ TEST(OsmesaRendererTest, SilhouetteFollowsTheDltToAQuarterPixelAcrossTheImage) {
 
 TEST(OsmesaRendererTest, DeterministicAndShaded) {
   const auto rig = testing::MakeRig(1, 94);
-  const MothMeshes meshes = MakeMothMeshes(Model());
+  const MothMeshes meshes = MakeMothMeshes(RenderedMoth());
   OsmesaRenderer renderer(256, 256);
   DltCamera small = rig.cameras[0];  // the 1024-px camera scaled to 256 px
   for (int k = 0; k < 8; ++k) small.L[k] /= 4;
-  const Scene scene = BuildMothScene(Model(), meshes, MothPose{Eigen::Vector3d::Zero(), 0.6, 0.35, 0.0});
+  const Scene scene = BuildMothScene(RenderedMoth(), meshes, MothPose{Eigen::Vector3d::Zero(), 0.6, 0.35, 0.0});
   const GlCamera camera = GlCameraFromDlt(small, 256, 256, Eigen::Vector3d::Zero());
   GreyImage a = renderer.Render(scene, camera), b = renderer.Render(scene, camera);
   EXPECT_EQ(a.pixels, b.pixels);

@@ -12,7 +12,7 @@
 namespace hoverlab {
 namespace {
 
-const MothModel& Model() {
+const MothModel& ShippedMoth() {
   static const MothModel model = LoadMothModel(std::string(HOVERLAB_DATA_DIR) + "/moth/manduca_trimmed.json");
   return model;
 }
@@ -20,7 +20,7 @@ const MothModel& Model() {
 SyntheticTrialTruth Hover() {
   SyntheticTrialTruth truth;
   truth.pose = [](double t) {
-    return MothPose{Eigen::Vector3d(0.002 * t, 0, -0.001 * t), Model().body_pitch_rad + 0.1 * t, Model().stroke_plane_rad, t};
+    return MothPose{Eigen::Vector3d(0.002 * t, 0, -0.001 * t), ShippedMoth().body_pitch_rad + 0.1 * t, ShippedMoth().stroke_plane_rad, t};
   };
   truth.description = {{"what", "test"}};
   return truth;
@@ -39,7 +39,7 @@ TEST(SyntheticTrialTest, TruthProjectsThroughItsOwnDltToItsDigitizedPoints) {
     testing::TempDir dir;
     const std::string trial = dir.File("trial");
     SyntheticTrialOptions options = Small(matlab);
-    WriteSyntheticTrial(Model(), Hover(), options, trial);
+    WriteSyntheticTrial(ShippedMoth(), Hover(), options, trial);
     const auto cameras = ReadDltCoefficients(trial + "/calibration/coefs.csv");
     ASSERT_EQ(cameras.size(), 6u);
     const PointTracks3d truth = ReadXyzpts(trial + "/truth/xyzpts.csv");
@@ -73,17 +73,17 @@ TEST(SyntheticTrialTest, TruthProjectsThroughItsOwnDltToItsDigitizedPoints) {
 
 TEST(SyntheticTrialTest, DeterministicForASeedAndNeverOverwrites) {
   testing::TempDir dir;
-  WriteSyntheticTrial(Model(), Hover(), Small(false), dir.File("a"));
-  WriteSyntheticTrial(Model(), Hover(), Small(false), dir.File("b"));
+  WriteSyntheticTrial(ShippedMoth(), Hover(), Small(false), dir.File("a"));
+  WriteSyntheticTrial(ShippedMoth(), Hover(), Small(false), dir.File("b"));
   EXPECT_EQ(testing::ReadText(dir.File("a/points/xypts.csv")), testing::ReadText(dir.File("b/points/xypts.csv")));
   EXPECT_EQ(testing::ReadText(dir.File("a/videos/cam3.mp4")), testing::ReadText(dir.File("b/videos/cam3.mp4")));
   EXPECT_EQ(testing::ReadText(dir.File("a/calibration/images/cam2.png")),
             testing::ReadText(dir.File("b/calibration/images/cam2.png")));
   SyntheticTrialOptions other = Small(false);
   other.seed = 2;
-  WriteSyntheticTrial(Model(), Hover(), other, dir.File("c"));
+  WriteSyntheticTrial(ShippedMoth(), Hover(), other, dir.File("c"));
   EXPECT_NE(testing::ReadText(dir.File("a/points/xypts.csv")), testing::ReadText(dir.File("c/points/xypts.csv")));
-  EXPECT_THROW(WriteSyntheticTrial(Model(), Hover(), Small(false), dir.File("a")), InputError);
+  EXPECT_THROW(WriteSyntheticTrial(ShippedMoth(), Hover(), Small(false), dir.File("a")), InputError);
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), {}), 3);  // no temporaries left
 }
 
@@ -91,8 +91,8 @@ TEST(SyntheticTrialTest, TrailsAreDrawnIntoTheVideos) {
   testing::TempDir dir;
   SyntheticTrialOptions plain = Small(false), trails = Small(false);
   trails.trail_frames = 5;
-  WriteSyntheticTrial(Model(), Hover(), plain, dir.File("plain"));
-  WriteSyntheticTrial(Model(), Hover(), trails, dir.File("trails"));
+  WriteSyntheticTrial(ShippedMoth(), Hover(), plain, dir.File("plain"));
+  WriteSyntheticTrial(ShippedMoth(), Hover(), trails, dir.File("trails"));
   EXPECT_NE(testing::ReadText(dir.File("plain/videos/cam1.mp4")), testing::ReadText(dir.File("trails/videos/cam1.mp4")));
   EXPECT_EQ(testing::ReadText(dir.File("plain/points/xypts.csv")), testing::ReadText(dir.File("trails/points/xypts.csv")));
 }

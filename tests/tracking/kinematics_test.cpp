@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/input_error.h"
+#include "core/constants.h"
 #include "tests/support/synthetic_moth.h"
 
 namespace hoverlab {
@@ -14,7 +15,6 @@ namespace {
 
 using testing::MakeSyntheticMoth;
 using testing::SyntheticMoth;
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 KinematicsOptions Options() {
   KinematicsOptions options;
@@ -42,7 +42,7 @@ std::pair<double, int> StrokePlaneRmsDeg(const Kinematics& k, const SyntheticMot
       }
     }
     EXPECT_LT(best_distance, 0.002) << "a detected half-stroke matches no true one";
-    sum += std::pow((h.stroke_plane_rad - m.half_stroke_plane_rad[best]) * kDeg, 2);
+    sum += std::pow((h.stroke_plane_rad - m.half_stroke_plane_rad[best]) * kDegPerRad, 2);
     ++count;
   }
   return {count ? std::sqrt(sum / count) : NAN, count};
@@ -52,7 +52,7 @@ double BodyPitchRmsDeg(const Kinematics& k, const SyntheticMoth& m, std::size_t 
   double sum = 0;
   int count = 0;
   for (std::size_t f = skip_ends; f + skip_ends < k.frames.size(); ++f) {
-    sum += std::pow((k.frames[f].body_pitch_rad - m.body_pitch_rad[f]) * kDeg, 2);
+    sum += std::pow((k.frames[f].body_pitch_rad - m.body_pitch_rad[f]) * kDegPerRad, 2);
     ++count;
   }
   return std::sqrt(sum / count);
@@ -188,8 +188,8 @@ TEST(KinematicsTest, WingAnglesInTheStrokePlaneFrame) {
     if (std::isnan(k.frames[f].stroke_plane_rad)) continue;  // before the first / after the last midpoint
     ++frames;
     // The spline's β differs from the true β(t) by the half-stroke chord's own error (≲ 0.05°).
-    worst_phi = std::max(worst_phi, std::abs(k.frames[f].positional_left_rad - m.positional_rad[f]) * kDeg);
-    worst_elevation = std::max(worst_elevation, std::abs(k.frames[f].elevation_left_rad - m.elevation_rad[f]) * kDeg);
+    worst_phi = std::max(worst_phi, std::abs(k.frames[f].positional_left_rad - m.positional_rad[f]) * kDegPerRad);
+    worst_elevation = std::max(worst_elevation, std::abs(k.frames[f].elevation_left_rad - m.elevation_rad[f]) * kDegPerRad);
     EXPECT_NEAR(k.frames[f].positional_right_rad, k.frames[f].positional_left_rad, 1e-3);
   }
   EXPECT_GT(frames, 330);

@@ -5,17 +5,18 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/constants.h"
+
 namespace hoverlab {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180;
 
 TEST(StrokePlaneTest, OrientedAnteriorlyPositiveWhenTheFrontIsHigher) {
   // A downstroke from behind-and-up... to front: front end 20° up.
-  const Eigen::Vector3d back(-std::cos(20 * kDeg), 0.04, -std::sin(20 * kDeg));
-  const Eigen::Vector3d front(std::cos(20 * kDeg), 0.04, std::sin(20 * kDeg));
-  EXPECT_NEAR(StrokePlaneAngle(back, front), 20 * kDeg, 1e-12);
-  EXPECT_NEAR(StrokePlaneAngle(front, back), 20 * kDeg, 1e-12);  // the upstroke gives the same plane
+  const Eigen::Vector3d back(-std::cos(20 * kRadPerDeg), 0.04, -std::sin(20 * kRadPerDeg));
+  const Eigen::Vector3d front(std::cos(20 * kRadPerDeg), 0.04, std::sin(20 * kRadPerDeg));
+  EXPECT_NEAR(StrokePlaneAngle(back, front), 20 * kRadPerDeg, 1e-12);
+  EXPECT_NEAR(StrokePlaneAngle(front, back), 20 * kRadPerDeg, 1e-12);  // the upstroke gives the same plane
   EXPECT_NEAR(StrokePlaneAngle(Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 1)), 0.0, 1e-12);
 }
 
