@@ -49,13 +49,9 @@ std::vector<SurfaceForces> ComputeMovingSurfaceForces(const Grid& grid, const Fl
     const TriangleMesh& m = surfaces[part];
     const RigidMotion& motion = motions[part];
     SurfaceForces& sum = out[part];
-    for (const Eigen::Vector3i& t : m.triangles) {
-      const Eigen::Vector3d &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
-      const Eigen::Vector3d cross = (b - a).cross(c - a);
-      const double area = 0.5 * cross.norm();
-      if (area == 0) continue;
-      const Eigen::Vector3d n = cross.normalized(), xs = (a + b + c) / 3;
-      const double h = LocalCellSize(grid, xs), d1 = 1.5 * h, d2 = 3 * h, d3 = 4.5 * h;
+    // The traction at one sample point XS of area AREA.
+    auto add = [&](const Eigen::Vector3d& xs, const Eigen::Vector3d& n, double area, double h) {
+      const double d1 = 1.5 * h, d2 = 3 * h, d3 = 4.5 * h;
       const Eigen::Vector3d x1 = xs + d1 * n, x2 = xs + d2 * n, x3 = xs + d3 * n;
       const double p1 = density_kg_m3 * Interpolate(TrilinearStencil(locations[3], x1), state.phi);
       const double p2 = density_kg_m3 * Interpolate(TrilinearStencil(locations[3], x2), state.phi);
@@ -69,6 +65,27 @@ std::vector<SurfaceForces> ComputeMovingSurfaceForces(const Grid& grid, const Fl
       sum.pressure_force_N += fp;
       sum.force_N += f;
       sum.moment_Nm += (xs - moment_center_m).cross(f);
+    };
+    for (const Eigen::Vector3i& t : m.triangles) {
+      const Eigen::Vector3d &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
+      const Eigen::Vector3d cross = (b - a).cross(c - a);
+      const double area = 0.5 * cross.norm();
+      if (area == 0) continue;
+      const Eigen::Vector3d n = cross.normalized();
+      const double h = LocalCellSize(grid, (a + b + c) / 3);
+      // Midpoint rule on sub-triangles no longer than a cell: a wing strip's two triangles span
+      // the whole chord, and their centroids (1/3 and 2/3 of the chord) miss the suction peak
+      // at the leading edge.
+      const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+      const int parts = std::max(1, static_cast<int>(std::ceil(longest / h)));
+      const Eigen::Vector3d eu = (b - a) / parts, ev = (c - a) / parts;
+      const double sub_area = area / (parts * parts);
+      for (int i = 0; i < parts; ++i)
+        for (int j = 0; i + j < parts; ++j) {
+          const Eigen::Vector3d corner = a + i * eu + j * ev;
+          add(corner + (eu + ev) / 3, n, sub_area, h);
+          if (i + j + 1 < parts) add(corner + 2 * (eu + ev) / 3, n, sub_area, h);
+        }
     }
   }
   return out;

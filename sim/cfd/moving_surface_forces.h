@@ -8,6 +8,12 @@
 // cubic through the relative velocity u − u_w: 0 at the wall and at the three probes,
 //   ∂u/∂n = (18 (u₁ − u_w) − 9 (u₂ − u_w) + 2 (u₃ − u_w)) / (9 h),  tangential part only
 // (surface_forces.h says why a cubic). Traction on the part: −p_w n + μ (∂u/∂n)_t.
+// Triangles longer than the local cell are integrated by the midpoint rule on sub-triangles of
+// about a cell: a wing strip's faces are two triangles spanning the whole chord, whose centroids
+// (1/3 and 2/3 of the chord) miss the suction peak near the leading edge (on the translating
+// plate of tests/cfd/plate_test.cpp at 20°, C_L 0.73 with the centroids, 0.81 subdivided, against
+// 1.20 from the control volume: the probes 1.5 and 3 h out still see only part of the pressure
+// jump across a plate two cells thick).
 #pragma once
 
 #include <vector>

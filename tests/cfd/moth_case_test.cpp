@@ -4,11 +4,17 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include "core/input_error.h"
 #include "sim/cfd/case_file.h"
+#include "sim/cfd/moth_bodies.h"
+#include "sim/model/mass_properties.h"
 #include "tests/support/temp_dir.h"
 
 namespace hoverlab::cfd {
@@ -18,8 +24,8 @@ const std::string kCases = std::string(HOVERLAB_DATA_DIR) + "/cases/";
 
 TEST(MothCaseTest, ShippedMothCasesLoadAndRoundTrip) {
   testing::TempDir dir;
-  for (const char* name : {"moth_hover_fixed", "moth_free_open_loop", "moth_free_idealised", "moth_free_case1",
-                           "moth_free_case2", "moth_vortex_ring"}) {
+  for (const char* name : {"moth_hover_fixed", "moth_hover_fixed_96", "moth_free_open_loop", "moth_free_idealised",
+                           "moth_free_case1", "moth_free_case2", "moth_vortex_ring"}) {
     const CfdCase c = LoadCfdCase(kCases + name + ".json");
     ASSERT_TRUE(c.moth.has_value()) << name;
     const CfdCase d = LoadCfdCase(dir.Write(std::string(name) + ".json", CaseToJson(c).dump(2)));
@@ -66,6 +72,57 @@ TEST(MothCaseTest, BadMothSectionsNameTheKey) {
                 .find("t_C_star"),
             std::string::npos);
   EXPECT_EQ(LoadWithMoth("{" + model + "}"), "");
+}
+
+// The wings the CFD places are the wings the quasi-steady model flies (sim/flight/quasi_steady.cpp):
+// at every phase, a point of the feathering axis and the chord (towards the leading edge) of each
+// CFD wing, in the lab, are the quasi-steady strip's point and chord in the stroke-plane frame
+// rotated by R(β); so the angle of attack, the stroke direction and the feathering agree at the
+// same instant (a sign or frame error in moth_bodies.cpp would show here). Tolerance: the
+// velocities are central differences with h = 1e-4 T in both (relative error ≈ 1e-7).
+TEST(MothCaseTest, CfdWingsMatchTheQuasiSteadyWingsAtEveryPhase) {
+  const MothModel model = LoadMothModel(std::string(HOVERLAB_DATA_DIR) + "/moth/manduca_trimmed.json");
+  MothPlacement placement;
+  placement.body_pitch_rad = model.body_pitch_rad;
+  placement.stroke_plane_rad = model.stroke_plane_rad;
+  const Eigen::Matrix3d lab_from_stroke = PitchRotation(model.stroke_plane_rad);
+  const double T = model.period_s, h = 1e-4 * T, r = 0.7 * model.wing.length_m;
+  double max_alpha_deg = 0;
+  for (int k = 0; k < 16; ++k) {
+    const double t = T * k / 16;
+    const std::vector<RigidMotion> parts = MothPartMotions(model, placement, t);
+    for (double side : {1.0, -1.0}) {
+      const RigidMotion& wing = parts[side > 0 ? kMothLeftWing : kMothRightWing];
+      // The quasi-steady strip in the stroke-plane frame (left wing, mirrored for the right).
+      auto strip_point = [&](double s) {
+        const WingAxes a = LeftWingAxes(model.kinematics.positional.Value(s, T), model.kinematics.elevation.Value(s, T),
+                                        model.kinematics.feathering.Value(s, T));
+        Eigen::Vector3d p = Eigen::Vector3d(0, model.wing.root_offset_m, 0) + r * a.span;
+        p.y() *= side;
+        return p;
+      };
+      const WingAxes a = LeftWingAxes(model.kinematics.positional.Value(t, T), model.kinematics.elevation.Value(t, T),
+                                      model.kinematics.feathering.Value(t, T));
+      Eigen::Vector3d chord = a.chord, span = a.span;
+      chord.y() *= side;
+      span.y() *= side;
+      const Eigen::Vector3d v_qs = lab_from_stroke * (strip_point(t + h) - strip_point(t - h)) / (2 * h);
+      // The CFD: the wing mesh's span runs along ±y of its part frame, the chord along +x.
+      const Eigen::Vector3d x_cfd = wing.ToLab(Eigen::Vector3d(0, side * r, 0));
+      EXPECT_LT((x_cfd - lab_from_stroke * strip_point(t)).norm(), 1e-12) << t;
+      EXPECT_LT((wing.rotation.col(0) - lab_from_stroke * chord).norm(), 1e-12) << t;
+      EXPECT_LT((wing.PointVelocity(x_cfd) - v_qs).norm(), 1e-6) << t;  // m/s, against speeds of metres per second
+      // The angle of attack (quasi-steady convention: chord against the velocity normal to the span).
+      const Eigen::Vector3d v = v_qs - v_qs.dot(lab_from_stroke * span) * (lab_from_stroke * span);
+      const double alpha =
+          std::acos(std::clamp(wing.rotation.col(0).dot(v.normalized()), -1.0, 1.0)) * 180 / std::numbers::pi;
+      max_alpha_deg = std::max(max_alpha_deg, std::min(alpha, 180 - alpha));
+      if (side > 0)
+        std::printf("t/T %.4f: left wing at 0.7 L, angle of attack %.1f deg (chord against motion %.1f)\n", t / T,
+                    std::min(alpha, 180 - alpha), alpha);
+    }
+  }
+  EXPECT_GT(max_alpha_deg, 10.0);  // the wings do pitch against their motion
 }
 
 }  // namespace
