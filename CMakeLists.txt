@@ -41,9 +41,3 @@ add_subdirectory(app)
 
 enable_testing()
 add_subdirectory(tests)
-# TEMP-UNITY: sim/cfd not batched yet
-foreach(t hoverlab_cfd cfd_test cfd_validation_test cfd_slow_test cfd_moving_test cfd_moving_validation_test cfd_hypre_test cfd_plate_test)
-  if(TARGET ${t})
-    set_target_properties(${t} PROPERTIES UNITY_BUILD OFF)
-  endif()
-endforeach()

@@ -7,12 +7,18 @@ target_link_libraries(hoverlab_test_support PUBLIC hoverlab_calib GTest::gtest)
 hoverlab_target_defaults(hoverlab_test_support)
 
 # One test binary per library; every test carries a CTest label (unit, validation or slow).
+# PROCESSORS: the OpenMP threads a test keeps busy, so that `ctest -j` does not run two of them on
+# the same cores (two 2-thread cavity runs side by side on the 2-core machine took 3.5× as long,
+# waiting at barriers).
 function(hoverlab_test_binary name)
-  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL;PROCESSORS" "SOURCES;LIBS" ${ARGN})
+  if(NOT ARG_PROCESSORS)
+    set(ARG_PROCESSORS 1)
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} hoverlab_test_support GTest::gtest_main GTest::gmock)
   hoverlab_target_defaults(${name})
-  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} PROCESSORS ${ARG_PROCESSORS} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 hoverlab_test_binary(core_test LABEL unit
@@ -68,7 +74,7 @@ hoverlab_test_binary(cfd_test LABEL unit
   SOURCES cfd/grid_test.cpp cfd/multigrid_test.cpp cfd/taylor_green_test.cpp cfd/immersed_boundary_test.cpp
           cfd/boundary_test.cpp cfd/case_file_test.cpp cfd/surface_forces_test.cpp
   LIBS hoverlab_cfd)
-hoverlab_test_binary(cfd_validation_test LABEL validation
+hoverlab_test_binary(cfd_validation_test LABEL validation PROCESSORS 2
   SOURCES cfd/cavity_test.cpp
   LIBS hoverlab_cfd)
 # The sphere at Re 100 takes 10-15 minutes on the 2-core machine (1820 steps of 276k cells): by hand

@@ -1,6 +1,7 @@
-// A 3D array of doubles with one ghost layer on every side: element (i, j, k) for i ∈ [-1, nx],
-// j ∈ [-1, ny], k ∈ [-1, nz]; x varies fastest. A staggered velocity component stores its faces
-// as the "interior" (nx + 1 faces along its own direction).
+// A 3D array with one ghost layer on every side: element (i, j, k) for i ∈ [-1, nx], j ∈ [-1, ny],
+// k ∈ [-1, nz]; x varies fastest. A staggered velocity component stores its faces as the
+// "interior" (nx + 1 faces along its own direction). Fields are doubles (Array3); the multigrid
+// preconditioner keeps its levels in floats (Array3f), which halves their memory traffic.
 #pragma once
 
 #include <cstddef>
@@ -12,10 +13,11 @@ namespace hoverlab::cfd {
 // save, and far more when the cores are shared.
 inline constexpr long kParallelCells = 32768;
 
-class Array3 {
+template <typename T>
+class BasicArray3 {
  public:
-  Array3() = default;
-  Array3(int nx, int ny, int nz, double value = 0)
+  BasicArray3() = default;
+  BasicArray3(int nx, int ny, int nz, T value = 0)
       : n_{nx, ny, nz},
         stride_{1, static_cast<std::ptrdiff_t>(nx + 2), static_cast<std::ptrdiff_t>(nx + 2) * (ny + 2)},
         data_(static_cast<std::size_t>(nx + 2) * (ny + 2) * (nz + 2), value) {}
@@ -24,18 +26,21 @@ class Array3 {
   // Distance in memory between neighbours along direction d.
   std::ptrdiff_t stride(int d) const { return stride_[d]; }
   std::ptrdiff_t index(int i, int j, int k) const { return (i + 1) + stride_[1] * (j + 1) + stride_[2] * (k + 1); }
-  double& operator()(int i, int j, int k) { return data_[index(i, j, k)]; }
-  double operator()(int i, int j, int k) const { return data_[index(i, j, k)]; }
-  double* data() { return data_.data(); }
-  const double* data() const { return data_.data(); }
-  std::vector<double>& values() { return data_; }
-  const std::vector<double>& values() const { return data_; }
-  void Fill(double value) { data_.assign(data_.size(), value); }
+  T& operator()(int i, int j, int k) { return data_[index(i, j, k)]; }
+  T operator()(int i, int j, int k) const { return data_[index(i, j, k)]; }
+  T* data() { return data_.data(); }
+  const T* data() const { return data_.data(); }
+  std::vector<T>& values() { return data_; }
+  const std::vector<T>& values() const { return data_; }
+  void Fill(T value) { data_.assign(data_.size(), value); }
 
  private:
   int n_[3] = {0, 0, 0};
   std::ptrdiff_t stride_[3] = {0, 0, 0};
-  std::vector<double> data_;
+  std::vector<T> data_;
 };
+
+using Array3 = BasicArray3<double>;
+using Array3f = BasicArray3<float>;
 
 }  // namespace hoverlab::cfd

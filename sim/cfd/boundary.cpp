@@ -41,6 +41,8 @@ void ForPlaneIndex(const Array3& array, int d, int fixed, Fn fn) {
   idx[d] = fixed;
   const std::ptrdiff_t base = array.index(idx[0], idx[1], idx[2]), s1 = array.stride(t1), s2 = array.stride(t2);
   const int n1 = array.n(t1), n2 = array.n(t2);
+  // A plane across x touches a cache line per row, so large planes are worth two threads.
+#pragma omp parallel for schedule(static) if (static_cast<long>(n1) * n2 >= kParallelCells / 2)
   for (int b = 0; b < n2; ++b)
     for (int a = 0; a < n1; ++a) fn(base + a * s1 + b * s2);
 }

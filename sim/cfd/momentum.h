@@ -6,6 +6,8 @@
 // grid this is the energy-conserving scheme of Harlow & Welch (1965) / Morinishi et al. (1998).
 #pragma once
 
+#include <vector>
+
 #include "sim/cfd/array3.h"
 #include "sim/cfd/grid.h"
 
@@ -14,6 +16,9 @@ namespace hoverlab::cfd {
 // The first face along an axis that the momentum equation updates: 0 on a periodic axis (face n
 // is face 0), 1 on a bounded one (faces 0 and n belong to the boundary conditions).
 inline int FirstUpdatedFace(const Axis& axis) { return axis.periodic() ? 0 : 1; }
+
+// 1/gap(i) for i ∈ [0, n]: stencil loops multiply by it rather than divide.
+std::vector<double> InverseGaps(const Axis& axis);
 
 // H_d for every updated face of every component; VEL's ghosts must be filled.
 void ComputeExplicitTerms(const Grid& grid, double nu_m2_s, const Array3 vel[3], Array3 out[3]);

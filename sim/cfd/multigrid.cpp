@@ -28,8 +28,10 @@ void SetCoefficients(const Axis& axis, std::vector<double>& width, std::vector<d
   }
 }
 
-// Threads pay off only on levels large enough to amortise a fork and a barrier.
-bool Parallel(const auto& level) { return static_cast<long>(level.n[0]) * level.n[1] * level.n[2] >= kParallelCells; }
+// Threads pay off only on levels large enough to amortise a fork and a barrier. A sweep has
+// several barriers, each of which waits a whole time slice when another process holds a core:
+// levels below 64³ cells run on one thread.
+bool Parallel(const auto& level) { return static_cast<long>(level.n[0]) * level.n[1] * level.n[2] >= 8 * kParallelCells; }
 
 // Σ_k fn(k) (N values at once) summed in plane order, independent of the thread count.
 template <int N, typename Fn>
@@ -41,6 +43,19 @@ std::array<double, N> PlaneSums(int nz, bool parallel, Fn fn) {
   for (const auto& p : plane)
     for (int m = 0; m < N; ++m) total[m] += p[m];
   return total;
+}
+
+// Zeroes the ghost layers of A (the six faces; the periodic ones are filled before every use).
+void ZeroGhosts(const auto& level, Array3& a) {
+  const int nx = level.n[0], ny = level.n[1], nz = level.n[2];
+  for (int k = -1; k <= nz; ++k)
+    for (int j = -1; j <= ny; ++j) {
+      if (k == -1 || k == nz || j == -1 || j == ny) {
+        for (int i = -1; i <= nx; ++i) a(i, j, k) = 0;
+      } else {
+        a(-1, j, k) = a(nx, j, k) = 0;
+      }
+    }
 }
 
 }  // namespace
@@ -55,7 +70,7 @@ void MultigridOptions::Check() const {
 PoissonMultigrid::PoissonMultigrid(const Grid& grid, MultigridOptions options) : options_(options) {
   Axis axes[3] = {grid.axis[0], grid.axis[1], grid.axis[2]};
   for (;;) {
-    Level level;
+    Level<double> level;
     for (int d = 0; d < 3; ++d) {
       level.n[d] = axes[d].n();
       level.periodic[d] = axes[d].periodic();
@@ -75,8 +90,6 @@ PoissonMultigrid::PoissonMultigrid(const Grid& grid, MultigridOptions options) :
       const double across = weakest[(d + 1) % 3] + weakest[(d + 2) % 3];
       level.lines[d] = options_.line_smoothing && !level.periodic[d] && level.n[d] > 1 && across > 0 && strongest[d] > 2 * across;
     }
-    level.phi = Array3(level.n[0], level.n[1], level.n[2]);
-    level.rhs = Array3(level.n[0], level.n[1], level.n[2]);
     levels_.push_back(std::move(level));
     bool can[3], any = false, stuck = false;
     for (int d = 0; d < 3; ++d) {
@@ -97,7 +110,7 @@ PoissonMultigrid::PoissonMultigrid(const Grid& grid, MultigridOptions options) :
       coarse[d] = Axis(faces, axes[d].periodic());
     }
     // Prolongation maps of the fine level just pushed.
-    Level& fine = levels_.back();
+    Level<double>& fine = levels_.back();
     for (int d = 0; d < 3; ++d) {
       const int n = axes[d].n();
       fine.coarsened[d] = can[d];
@@ -131,7 +144,7 @@ PoissonMultigrid::PoissonMultigrid(const Grid& grid, MultigridOptions options) :
   }
   // The coarsest operator as a dense matrix, cell 0 pinned to zero (the singular problem is
   // consistent once the mean of rhs is removed, so every other equation still holds), inverted once.
-  const Level& c = levels_.back();
+  const Level<double>& c = levels_.back();
   const long cells = static_cast<long>(c.n[0]) * c.n[1] * c.n[2];
   if (cells <= options_.max_direct_cells) {
     const int nx = c.n[0], ny = c.n[1], nz = c.n[2];
@@ -156,17 +169,57 @@ PoissonMultigrid::PoissonMultigrid(const Grid& grid, MultigridOptions options) :
     a(0, 0) = 1;
     coarsest_inverse_ = a.partialPivLu().inverse();
   }
-  if (options_.krylov) p_ = Array3(grid.n(0), grid.n(1), grid.n(2));
   q_ = Array3(grid.n(0), grid.n(1), grid.n(2));
+  if (options_.krylov && levels() > 1) {
+    p_ = Array3(grid.n(0), grid.n(1), grid.n(2));
+    r_ = Array3(grid.n(0), grid.n(1), grid.n(2));
+    for (const Level<double>& l : levels_) {
+      Level<float>& f = preconditioner_.emplace_back();
+      for (int d = 0; d < 3; ++d) {
+        f.n[d] = l.n[d];
+        f.periodic[d] = l.periodic[d];
+        f.coarsened[d] = l.coarsened[d];
+        f.lines[d] = l.lines[d];
+        auto to_float = [](const std::vector<double>& v) { return std::vector<float>(v.begin(), v.end()); };
+        f.width[d] = to_float(l.width[d]);
+        f.cm[d] = to_float(l.cm[d]);
+        f.cp[d] = to_float(l.cp[d]);
+        f.w0[d] = to_float(l.w0[d]);
+        f.c0[d] = l.c0[d];
+        f.c1[d] = l.c1[d];
+      }
+      f.phi = Array3f(f.n[0], f.n[1], f.n[2]);
+      f.rhs = Array3f(f.n[0], f.n[1], f.n[2]);
+    }
+  } else {
+    for (Level<double>& l : levels_) {
+      l.phi = Array3(l.n[0], l.n[1], l.n[2]);
+      l.rhs = Array3(l.n[0], l.n[1], l.n[2]);
+    }
+  }
 }
 
-void PoissonMultigrid::FillPeriodicGhosts(const Level& level, Array3& a, bool single_cell_axes) const {
+template <typename T>
+void PoissonMultigrid::FillPeriodicGhosts(const Level<T>& level, BasicArray3<T>& a, bool single_cell_axes) {
   const int nx = level.n[0], ny = level.n[1], nz = level.n[2];
   // A periodic axis of one cell has zero coefficients: its ghosts matter only to the caller.
   const bool fill[3] = {level.periodic[0] && (nx > 1 || single_cell_axes), level.periodic[1] && (ny > 1 || single_cell_axes),
                         level.periodic[2] && (nz > 1 || single_cell_axes)};
+  if (!fill[0] && !fill[1] && !fill[2]) return;
+#pragma omp parallel if (Parallel(level))
+  FillPeriodicGhostsShared(level, a, single_cell_axes);
+}
+
+// The threads of the enclosing parallel region share the work (no barrier at the end); outside
+// one, the calling thread does it all.
+template <typename T>
+void PoissonMultigrid::FillPeriodicGhostsShared(const Level<T>& level, BasicArray3<T>& a, bool single_cell_axes) {
+  const int nx = level.n[0], ny = level.n[1], nz = level.n[2];
+  const bool fill[3] = {level.periodic[0] && (nx > 1 || single_cell_axes), level.periodic[1] && (ny > 1 || single_cell_axes),
+                        level.periodic[2] && (nz > 1 || single_cell_axes)};
+  // The three ghost layers are disjoint and read only the interior.
   if (fill[0]) {
-#pragma omp parallel for schedule(static) if (Parallel(level))
+#pragma omp for schedule(static) nowait
     for (int k = 0; k < nz; ++k)
       for (int j = 0; j < ny; ++j) {
         a(-1, j, k) = a(nx - 1, j, k);
@@ -174,7 +227,7 @@ void PoissonMultigrid::FillPeriodicGhosts(const Level& level, Array3& a, bool si
       }
   }
   if (fill[1]) {
-#pragma omp parallel for schedule(static) if (Parallel(level))
+#pragma omp for schedule(static) nowait
     for (int k = 0; k < nz; ++k)
       for (int i = 0; i < nx; ++i) {
         a(i, -1, k) = a(i, ny - 1, k);
@@ -182,7 +235,7 @@ void PoissonMultigrid::FillPeriodicGhosts(const Level& level, Array3& a, bool si
       }
   }
   if (fill[2]) {
-#pragma omp parallel for schedule(static) if (Parallel(level))
+#pragma omp for schedule(static) nowait
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
         a(i, j, -1) = a(i, j, nz - 1);
@@ -192,7 +245,8 @@ void PoissonMultigrid::FillPeriodicGhosts(const Level& level, Array3& a, bool si
 }
 
 // The x and y periodic ghosts of plane k (what the in-plane neighbours of that plane read).
-void PoissonMultigrid::FillPlaneGhosts(const Level& level, Array3& a, int k) const {
+template <typename T>
+void PoissonMultigrid::FillPlaneGhosts(const Level<T>& level, BasicArray3<T>& a, int k) {
   const int nx = level.n[0], ny = level.n[1];
   if (level.periodic[0] && nx > 1)
     for (int j = 0; j < ny; ++j) {
@@ -206,47 +260,51 @@ void PoissonMultigrid::FillPlaneGhosts(const Level& level, Array3& a, int k) con
     }
 }
 
-void PoissonMultigrid::Smooth(const Level& level, Array3& phi, const Array3& rhs, int sweeps) const {
+template <typename T>
+void PoissonMultigrid::Smooth(const Level<T>& level, BasicArray3<T>& phi, const BasicArray3<T>& rhs, int sweeps,
+                              bool zero_guess) {
   const bool any_lines = level.lines[0] || level.lines[1] || level.lines[2];
   if (!any_lines) {
-    SmoothPoints(level, phi, rhs, sweeps);
+    SmoothPoints(level, phi, rhs, sweeps, zero_guess);
     return;
   }
+  if (zero_guess) phi.Fill(0);  // line relaxation reads the lines of the other colour
   bool points = false;  // some coupled axis without lines still needs point sweeps
   for (int d = 0; d < 3; ++d) points = points || (level.n[d] > 1 && !level.lines[d]);
   for (int sweep = 0; sweep < sweeps; ++sweep) {
     for (int d = 0; d < 3; ++d)
       if (level.lines[d]) SmoothLines(level, phi, rhs, d);
-    if (points) SmoothPoints(level, phi, rhs, 1);
+    if (points) SmoothPoints(level, phi, rhs, 1, false);
   }
 }
 
 // Zebra line Gauss–Seidel along bounded axis D: lines of one colour (the parity of their two
 // indices across D) are solved exactly, with their neighbour lines held, then the other colour.
 // Lines along y or z are swept side by side along x (contiguous in memory).
-void PoissonMultigrid::SmoothLines(const Level& level, Array3& phi, const Array3& rhs, int d) const {
+template <typename T>
+void PoissonMultigrid::SmoothLines(const Level<T>& level, BasicArray3<T>& phi, const BasicArray3<T>& rhs, int d) {
   const int nx = level.n[0], ny = level.n[1], nz = level.n[2];
   const std::ptrdiff_t sy = phi.stride(1), sz = phi.stride(2);
-  const double *cxm = level.cm[0].data(), *cxp = level.cp[0].data();
-  double* p = phi.data();
-  const double* b = rhs.data();
+  const T *cxm = level.cm[0].data(), *cxp = level.cp[0].data();
+  T* p = phi.data();
+  const T* b = rhs.data();
   for (int color = 0; color < 2; ++color) {
     FillPeriodicGhosts(level, phi);
     if (d == 0) {
 #pragma omp parallel if (Parallel(level))
       {
-        std::vector<double> cc(nx), ff(nx);
+        std::vector<T> cc(nx), ff(nx);
 #pragma omp for schedule(static)
         for (int k = 0; k < nz; ++k)
           for (int j = (k + color) & 1; j < ny; j += 2) {
-            const double cy0 = level.cm[1][j], cy1 = level.cp[1][j], cz0 = level.cm[2][k], cz1 = level.cp[2][k];
-            const double dyz = cy0 + cy1 + cz0 + cz1;
+            const T cy0 = level.cm[1][j], cy1 = level.cp[1][j], cz0 = level.cm[2][k], cz1 = level.cp[2][k];
+            const T dyz = cy0 + cy1 + cz0 + cz1;
             const std::ptrdiff_t row = phi.index(0, j, k);
             for (int i = 0; i < nx; ++i) {
               const std::ptrdiff_t c = row + i;
-              const double f = b[c] - (cy0 * p[c - sy] + cy1 * p[c + sy] + cz0 * p[c - sz] + cz1 * p[c + sz]);
-              const double diag = -(cxm[i] + cxp[i] + dyz);
-              const double den = i == 0 ? diag : diag - cxm[i] * cc[i - 1];
+              const T f = b[c] - (cy0 * p[c - sy] + cy1 * p[c + sy] + cz0 * p[c - sz] + cz1 * p[c + sz]);
+              const T diag = -(cxm[i] + cxp[i] + dyz);
+              const T den = i == 0 ? diag : diag - cxm[i] * cc[i - 1];
               cc[i] = cxp[i] / den;
               ff[i] = (i == 0 ? f : f - cxm[i] * ff[i - 1]) / den;
             }
@@ -260,43 +318,43 @@ void PoissonMultigrid::SmoothLines(const Level& level, Array3& phi, const Array3
     const int o = d == 1 ? 2 : 1;
     const int nd = level.n[d], no = level.n[o];
     const std::ptrdiff_t sd = phi.stride(d), so = phi.stride(o);
-    const double *cdm = level.cm[d].data(), *cdp = level.cp[d].data();
-    const double *com = level.cm[o].data(), *cop = level.cp[o].data();
+    const T *cdm = level.cm[d].data(), *cdp = level.cp[d].data();
+    const T *com = level.cm[o].data(), *cop = level.cp[o].data();
     const bool parallel = Parallel(level);
 #pragma omp parallel if (parallel)
     {
-      std::vector<double> cc(static_cast<std::size_t>(nd) * nx), ff(static_cast<std::size_t>(nd) * nx);
+      std::vector<T> cc(static_cast<std::size_t>(nd) * nx), ff(static_cast<std::size_t>(nd) * nx);
 #pragma omp for schedule(static)
       for (int t = 0; t < no; ++t) {
         const int i0 = (t + color) & 1;
-        const double c0 = com[t], c1 = cop[t];
+        const T c0 = com[t], c1 = cop[t];
         const std::ptrdiff_t base = phi.index(0, 0, 0) + t * so;
         for (int m = 0; m < nd; ++m) {
-          const double am = cdm[m], cm_up = cdp[m];
-          const double dd = am + cm_up + c0 + c1;
-          double* ccm = &cc[static_cast<std::size_t>(m) * nx];
-          double* ffm = &ff[static_cast<std::size_t>(m) * nx];
-          const double* ccp = m > 0 ? ccm - nx : nullptr;
-          const double* ffp = m > 0 ? ffm - nx : nullptr;
+          const T am = cdm[m], cm_up = cdp[m];
+          const T dd = am + cm_up + c0 + c1;
+          T* ccm = &cc[static_cast<std::size_t>(m) * nx];
+          T* ffm = &ff[static_cast<std::size_t>(m) * nx];
+          const T* ccp = m > 0 ? ccm - nx : nullptr;
+          const T* ffp = m > 0 ? ffm - nx : nullptr;
           const std::ptrdiff_t line = base + m * sd;
           for (int i = i0; i < nx; i += 2) {
             const std::ptrdiff_t c = line + i;
-            const double f = b[c] - (cxm[i] * p[c - 1] + cxp[i] * p[c + 1] + c0 * p[c - so] + c1 * p[c + so]);
-            const double diag = -(cxm[i] + cxp[i] + dd);
-            const double den = m == 0 ? diag : diag - am * ccp[i];
+            const T f = b[c] - (cxm[i] * p[c - 1] + cxp[i] * p[c + 1] + c0 * p[c - so] + c1 * p[c + so]);
+            const T diag = -(cxm[i] + cxp[i] + dd);
+            const T den = m == 0 ? diag : diag - am * ccp[i];
             ccm[i] = cm_up / den;
             ffm[i] = (m == 0 ? f : f - am * ffp[i]) / den;
           }
         }
         {
           const std::ptrdiff_t line = base + (nd - 1) * sd;
-          const double* ffm = &ff[static_cast<std::size_t>(nd - 1) * nx];
+          const T* ffm = &ff[static_cast<std::size_t>(nd - 1) * nx];
           for (int i = i0; i < nx; i += 2) p[line + i] = ffm[i];
         }
         for (int m = nd - 2; m >= 0; --m) {
           const std::ptrdiff_t line = base + m * sd;
-          const double* ccm = &cc[static_cast<std::size_t>(m) * nx];
-          const double* ffm = &ff[static_cast<std::size_t>(m) * nx];
+          const T* ccm = &cc[static_cast<std::size_t>(m) * nx];
+          const T* ffm = &ff[static_cast<std::size_t>(m) * nx];
           for (int i = i0; i < nx; i += 2) p[line + i] = ffm[i] - ccm[i] * p[line + i + sd];
         }
       }
@@ -304,43 +362,56 @@ void PoissonMultigrid::SmoothLines(const Level& level, Array3& phi, const Array3
   }
 }
 
-void PoissonMultigrid::SmoothPoints(const Level& level, Array3& phi, const Array3& rhs, int sweeps) const {
+template <typename T>
+void PoissonMultigrid::SmoothPoints(const Level<T>& level, BasicArray3<T>& phi, const BasicArray3<T>& rhs, int sweeps,
+                                    bool zero_guess) {
   const int nx = level.n[0], ny = level.n[1], nz = level.n[2];
   const std::ptrdiff_t sy = phi.stride(1), sz = phi.stride(2);
-  const double *cxm = level.cm[0].data(), *cxp = level.cp[0].data();
-  const double *cym = level.cm[1].data(), *cyp = level.cp[1].data();
-  const double *czm = level.cm[2].data(), *czp = level.cp[2].data();
-  double* p = phi.data();
-  const double* b = rhs.data();
+  const T *cxm = level.cm[0].data(), *cxp = level.cp[0].data();
+  const T *cym = level.cm[1].data(), *cyp = level.cp[1].data();
+  const T *czm = level.cm[2].data(), *czp = level.cp[2].data();
+  T* p = phi.data();
+  const T* b = rhs.data();
   const bool z_periodic = level.periodic[2] && nz > 1;
-  // Relaxes the points of one colour in plane k, then refreshes that plane's in-plane ghosts.
-  auto relax = [&](int k, int color) {
-    const double cz0 = czm[k], cz1 = czp[k];
+  // Relaxes the points of one colour in plane k, then refreshes that plane's in-plane ghosts. From
+  // a zero guess the first red points have zero neighbours: they need neither the neighbours nor
+  // a pass that zeroes φ (the black points never read themselves), and give the same values.
+  auto relax = [&](int k, int color, bool zero_neighbours) {
+    const T cz0 = czm[k], cz1 = czp[k];
     for (int j = 0; j < ny; ++j) {
-      const double cy0 = cym[j], cy1 = cyp[j];
-      const double dyz = cy0 + cy1 + cz0 + cz1;
+      const T cy0 = cym[j], cy1 = cyp[j];
+      const T dyz = cy0 + cy1 + cz0 + cz1;
       const std::ptrdiff_t row = phi.index(0, j, k);
+      if (zero_neighbours) {
+        for (int i = (j + k + color) & 1; i < nx; i += 2) p[row + i] = -b[row + i] / (cxm[i] + cxp[i] + dyz);
+        continue;
+      }
       for (int i = (j + k + color) & 1; i < nx; i += 2) {
         const std::ptrdiff_t c = row + i;
-        const double s = cxm[i] * p[c - 1] + cxp[i] * p[c + 1] + cy0 * p[c - sy] + cy1 * p[c + sy] +
-                         cz0 * p[c - sz] + cz1 * p[c + sz];
+        const T s = cxm[i] * p[c - 1] + cxp[i] * p[c + 1] + cy0 * p[c - sy] + cy1 * p[c + sy] + cz0 * p[c - sz] +
+                    cz1 * p[c + sz];
         p[c] = (s - b[c]) / (cxm[i] + cxp[i] + dyz);
       }
     }
     FillPlaneGhosts(level, phi, k);
   };
-  for (int sweep = 0; sweep < sweeps; ++sweep) {
-    FillPeriodicGhosts(level, phi);
+  // All sweeps in one parallel region: barriers are cheaper than forks, above all on shared cores.
 #pragma omp parallel if (Parallel(level))
-    {
-      const int t = omp_get_thread_num(), threads = omp_get_num_threads();
-      const int k0 = static_cast<int>(static_cast<long>(nz) * t / threads);
-      const int k1 = static_cast<int>(static_cast<long>(nz) * (t + 1) / threads);
+  {
+    const int t = omp_get_thread_num(), threads = omp_get_num_threads();
+    const int k0 = static_cast<int>(static_cast<long>(nz) * t / threads);
+    const int k1 = static_cast<int>(static_cast<long>(nz) * (t + 1) / threads);
+    for (int sweep = 0; sweep < sweeps; ++sweep) {
+      const bool first_from_zero = zero_guess && sweep == 0;
+      if (!first_from_zero) {
+        FillPeriodicGhostsShared(level, phi);
+#pragma omp barrier
+      }
       // Red of plane k, then black of plane k − 1 (its red neighbours above and below are final),
       // except the slab's two edge planes, whose black points need a neighbour slab's red.
       for (int k = k0; k < k1; ++k) {
-        relax(k, 0);
-        if (k - 1 > k0) relax(k - 1, 1);
+        relax(k, 0, first_from_zero);
+        if (k - 1 > k0) relax(k - 1, 1, false);
       }
 #pragma omp barrier
 #pragma omp single
@@ -350,30 +421,36 @@ void PoissonMultigrid::SmoothPoints(const Level& level, Array3& phi, const Array
             phi(i, j, -1) = phi(i, j, nz - 1);
             phi(i, j, nz) = phi(i, j, 0);
           }
-      if (k1 > k0) relax(k0, 1);
-      if (k1 - 1 > k0) relax(k1 - 1, 1);
+      if (k1 > k0) relax(k0, 1, false);
+      if (k1 - 1 > k0) relax(k1 - 1, 1, false);
+      if (sweep + 1 < sweeps) {
+#pragma omp barrier
+      }
     }
   }
 }
 
-double PoissonMultigrid::ComputeResidual(const Level& level, Array3& phi, const Array3& rhs, Array3& res) const {
+template <typename T>
+double PoissonMultigrid::ComputeResidual(const Level<T>& level, BasicArray3<T>& phi, const BasicArray3<T>& rhs,
+                                         BasicArray3<T>& res) {
   const int nx = level.n[0], ny = level.n[1], nz = level.n[2];
   const std::ptrdiff_t sy = phi.stride(1), sz = phi.stride(2);
   FillPeriodicGhosts(level, phi);
-  const double* p = phi.data();
-  const double* b = rhs.data();
-  double* r = res.data();
-  const double *cxm = level.cm[0].data(), *cxp = level.cp[0].data();
-  double m = 0;
+  const T* p = phi.data();
+  const T* b = rhs.data();
+  T* r = res.data();
+  const T *cxm = level.cm[0].data(), *cxp = level.cp[0].data();
+  T m = 0;
 #pragma omp parallel for collapse(2) schedule(static) reduction(max : m) if (Parallel(level))
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j) {
-      const double cy0 = level.cm[1][j], cy1 = level.cp[1][j], cz0 = level.cm[2][k], cz1 = level.cp[2][k];
+      const T cy0 = level.cm[1][j], cy1 = level.cp[1][j], cz0 = level.cm[2][k], cz1 = level.cp[2][k];
       const std::ptrdiff_t row = phi.index(0, j, k);
+#pragma omp simd reduction(max : m)
       for (int i = 0; i < nx; ++i) {
         const std::ptrdiff_t c = row + i;
-        const double lp = cxm[i] * (p[c - 1] - p[c]) + cxp[i] * (p[c + 1] - p[c]) + cy0 * (p[c - sy] - p[c]) +
-                          cy1 * (p[c + sy] - p[c]) + cz0 * (p[c - sz] - p[c]) + cz1 * (p[c + sz] - p[c]);
+        const T lp = cxm[i] * (p[c - 1] - p[c]) + cxp[i] * (p[c + 1] - p[c]) + cy0 * (p[c - sy] - p[c]) +
+                     cy1 * (p[c + sy] - p[c]) + cz0 * (p[c - sz] - p[c]) + cz1 * (p[c + sz] - p[c]);
         r[c] = b[c] - lp;
         m = std::max(m, std::abs(r[c]));
       }
@@ -381,97 +458,103 @@ double PoissonMultigrid::ComputeResidual(const Level& level, Array3& phi, const 
   return m;
 }
 
-void PoissonMultigrid::RestrictResidual(const Level& f, Array3& phi, const Array3& rhs, Level& c) const {
+template <typename T>
+void PoissonMultigrid::RestrictResidual(const Level<T>& f, BasicArray3<T>& phi, const BasicArray3<T>& rhs, Level<T>& c) {
   const int nx = f.n[0], ny = f.n[1];
   const std::ptrdiff_t sy = phi.stride(1), sz = phi.stride(2);
   FillPeriodicGhosts(f, phi);
-  const double* p = phi.data();
-  const double* b = rhs.data();
-  const double *cxm = f.cm[0].data(), *cxp = f.cp[0].data(), *wx = f.width[0].data();
+  const T* p = phi.data();
+  const T* b = rhs.data();
+  const T *cxm = f.cm[0].data(), *cxp = f.cp[0].data(), *wx = f.width[0].data();
   const int shift_x = f.coarsened[0] ? 1 : 0, shift_y = f.coarsened[1] ? 1 : 0, step_z = f.coarsened[2] ? 2 : 1;
-#pragma omp parallel for schedule(static) if (Parallel(f))
-  for (int K = 0; K < c.n[2]; ++K) {
-    for (int J = 0; J < c.n[1]; ++J)
-      for (int I = 0; I < c.n[0]; ++I) c.rhs(I, J, K) = c.phi(I, J, K) = 0;
-    // Σ over the children of volume × residual, in a fixed order.
-    for (int k = step_z * K; k < step_z * K + step_z; ++k)
-      for (int j = 0; j < ny; ++j) {
-        const double cy0 = f.cm[1][j], cy1 = f.cp[1][j], cz0 = f.cm[2][k], cz1 = f.cp[2][k];
-        const double wyz = f.width[1][j] * f.width[2][k];
-        const std::ptrdiff_t row = phi.index(0, j, k);
-        double* coarse_row = &c.rhs(0, j >> shift_y, K);
-        for (int i = 0; i < nx; ++i) {
-          const std::ptrdiff_t q = row + i;
-          const double lp = cxm[i] * (p[q - 1] - p[q]) + cxp[i] * (p[q + 1] - p[q]) + cy0 * (p[q - sy] - p[q]) +
-                            cy1 * (p[q + sy] - p[q]) + cz0 * (p[q - sz] - p[q]) + cz1 * (p[q + sz] - p[q]);
-          coarse_row[i >> shift_x] += wx[i] * wyz * (b[q] - lp);
+#pragma omp parallel if (Parallel(f))
+  {
+    // The residual × volume of one fine row, summed into the coarse row after: accumulating
+    // point by point into the coarse cell would chain every point on the one before.
+    std::vector<T> weighted(nx);
+#pragma omp for schedule(static)
+    for (int K = 0; K < c.n[2]; ++K) {
+      for (int J = 0; J < c.n[1]; ++J)
+        for (int I = 0; I < c.n[0]; ++I) c.rhs(I, J, K) = 0;
+      // Σ over the children of volume × residual, in a fixed order.
+      for (int k = step_z * K; k < step_z * K + step_z; ++k)
+        for (int j = 0; j < ny; ++j) {
+          const T cy0 = f.cm[1][j], cy1 = f.cp[1][j], cz0 = f.cm[2][k], cz1 = f.cp[2][k];
+          const T wyz = f.width[1][j] * f.width[2][k];
+          const std::ptrdiff_t row = phi.index(0, j, k);
+          for (int i = 0; i < nx; ++i) {
+            const std::ptrdiff_t q = row + i;
+            const T lp = cxm[i] * (p[q - 1] - p[q]) + cxp[i] * (p[q + 1] - p[q]) + cy0 * (p[q - sy] - p[q]) +
+                         cy1 * (p[q + sy] - p[q]) + cz0 * (p[q - sz] - p[q]) + cz1 * (p[q + sz] - p[q]);
+            weighted[i] = wx[i] * wyz * (b[q] - lp);
+          }
+          T* coarse_row = &c.rhs(0, j >> shift_y, K);
+          if (shift_x)
+            for (int I = 0; I < c.n[0]; ++I) coarse_row[I] += weighted[2 * I] + weighted[2 * I + 1];
+          else
+            for (int i = 0; i < nx; ++i) coarse_row[i] += weighted[i];
         }
+      for (int J = 0; J < c.n[1]; ++J) {
+        const T v = c.width[1][J] * c.width[2][K];
+        for (int I = 0; I < c.n[0]; ++I) c.rhs(I, J, K) /= c.width[0][I] * v;
       }
-    for (int J = 0; J < c.n[1]; ++J) {
-      const double v = c.width[1][J] * c.width[2][K];
-      for (int I = 0; I < c.n[0]; ++I) c.rhs(I, J, K) /= c.width[0][I] * v;
     }
   }
 }
 
-void PoissonMultigrid::ProlongAndAdd(const Level& c, Level& f) const {
+template <typename T>
+void PoissonMultigrid::ProlongAndAdd(const Level<T>& c, Level<T>& f) {
   const int nx = f.n[0], ny = f.n[1], nz = f.n[2], ncx = c.n[0];
   const int *x0 = f.c0[0].data(), *x1 = f.c1[0].data();
-  const double* wx = f.w0[0].data();
+  const T* wx = f.w0[0].data();
 #pragma omp parallel if (Parallel(f))
   {
-    std::vector<double> row(ncx);  // the coarse correction interpolated in y and z, along x
+    std::vector<T> row(ncx);  // the coarse correction interpolated in y and z, along x
 #pragma omp for schedule(static)
     for (int k = 0; k < nz; ++k)
       for (int j = 0; j < ny; ++j) {
         const int y0 = f.c0[1][j], y1 = f.c1[1][j], z0 = f.c0[2][k], z1 = f.c1[2][k];
-        const double wy = f.w0[1][j], wz = f.w0[2][k];
-        const double w00 = wy * wz, w10 = (1 - wy) * wz, w01 = wy * (1 - wz), w11 = (1 - wy) * (1 - wz);
-        const double* e = c.phi.data();
-        const double *e00 = e + c.phi.index(0, y0, z0), *e10 = e + c.phi.index(0, y1, z0),
+        const T wy = f.w0[1][j], wz = f.w0[2][k];
+        const T w00 = wy * wz, w10 = (1 - wy) * wz, w01 = wy * (1 - wz), w11 = (1 - wy) * (1 - wz);
+        const T* e = c.phi.data();
+        const T *e00 = e + c.phi.index(0, y0, z0), *e10 = e + c.phi.index(0, y1, z0),
                      *e01 = e + c.phi.index(0, y0, z1), *e11 = e + c.phi.index(0, y1, z1);
         for (int I = 0; I < ncx; ++I) row[I] = w00 * e00[I] + w10 * e10[I] + w01 * e01[I] + w11 * e11[I];
-        double* out = &f.phi(0, j, k);
+        T* out = &f.phi(0, j, k);
         for (int i = 0; i < nx; ++i) out[i] += wx[i] * row[x0[i]] + (1 - wx[i]) * row[x1[i]];
       }
   }
 }
 
-double PoissonMultigrid::MaxAbs(const Level& level, const Array3& a) const {
-  double m = 0;
-#pragma omp parallel for collapse(2) schedule(static) reduction(max : m) if (Parallel(level))
-  for (int k = 0; k < level.n[2]; ++k)
-    for (int j = 0; j < level.n[1]; ++j) {
-      const double* row = a.data() + a.index(0, j, k);
-      for (int i = 0; i < level.n[0]; ++i) m = std::max(m, std::abs(row[i]));
-    }
-  return m;
-}
-
-void PoissonMultigrid::RemoveMean(const Level& level, Array3& a) const {
+template <typename T>
+void PoissonMultigrid::RemoveMean(const Level<T>& level, BasicArray3<T>& a) {
   const auto [s, v] = PlaneSums<2>(level.n[2], Parallel(level), [&](int k) {
     double sum = 0, volume = 0;
     for (int j = 0; j < level.n[1]; ++j) {
-      const double* row = &a(0, j, k);
-      for (int i = 0; i < level.n[0]; ++i) {
-        const double vol = level.width[0][i] * level.width[1][j];
+      const T* row = &a(0, j, k);
+      const T* wx = level.width[0].data();
+      const double wy = level.width[1][j];
+      const int nx = level.n[0];
+#pragma omp simd reduction(+ : sum, volume)
+      for (int i = 0; i < nx; ++i) {
+        const double vol = static_cast<double>(wx[i]) * wy;
         sum += vol * row[i];
         volume += vol;
       }
     }
     return std::array<double, 2>{sum * level.width[2][k], volume * level.width[2][k]};
   });
-  const double mean = s / v;
+  const T mean = static_cast<T>(s / v);
 #pragma omp parallel for collapse(2) schedule(static) if (Parallel(level))
   for (int k = 0; k < level.n[2]; ++k)
     for (int j = 0; j < level.n[1]; ++j) {
-      double* row = &a(0, j, k);
+      T* row = &a(0, j, k);
       for (int i = 0; i < level.n[0]; ++i) row[i] -= mean;
     }
 }
 
-void PoissonMultigrid::SolveCoarsest() {
-  Level& c = levels_.back();
+template <typename T>
+void PoissonMultigrid::SolveCoarsest(Level<T>& c) {
   RemoveMean(c, c.rhs);
   if (coarsest_inverse_.size() > 0) {
     const int nx = c.n[0], ny = c.n[1], nz = c.n[2];
@@ -483,30 +566,32 @@ void PoissonMultigrid::SolveCoarsest() {
     const Eigen::VectorXd x = coarsest_inverse_ * b;
     for (int k = 0; k < nz; ++k)
       for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i) c.phi(i, j, k) = x[i + nx * (j + ny * k)];
+        for (int i = 0; i < nx; ++i) c.phi(i, j, k) = static_cast<T>(x[i + nx * (j + ny * k)]);
     RemoveMean(c, c.phi);
     return;
   }
-  Array3 res(c.n[0], c.n[1], c.n[2]);
+  c.phi.Fill(0);
+  BasicArray3<T> res(c.n[0], c.n[1], c.n[2]);
   const double start = ComputeResidual(c, c.phi, c.rhs, res);
   for (int done = 0; done < options_.max_coarsest_sweeps; done += 10) {
-    Smooth(c, c.phi, c.rhs, 10);
+    Smooth(c, c.phi, c.rhs, 10, false);
     if (ComputeResidual(c, c.phi, c.rhs, res) <= 1e-6 * start) break;
   }
 }
 
-void PoissonMultigrid::VCycle(int l) {
-  if (l == levels() - 1) {
-    SolveCoarsest();
+template <typename T>
+void PoissonMultigrid::VCycle(Levels<T>& levels, int l, bool zero_guess) {
+  if (l == static_cast<int>(levels.size()) - 1) {
+    SolveCoarsest(levels[l]);
     return;
   }
-  Level& f = levels_[l];
-  Level& c = levels_[l + 1];
-  Smooth(f, f.phi, f.rhs, options_.pre_sweeps);
+  Level<T>& f = levels[l];
+  Level<T>& c = levels[l + 1];
+  Smooth(f, f.phi, f.rhs, options_.pre_sweeps, zero_guess);
   RestrictResidual(f, f.phi, f.rhs, c);
-  VCycle(l + 1);
+  VCycle(levels, l + 1, true);
   ProlongAndAdd(c, f);
-  Smooth(f, f.phi, f.rhs, options_.post_sweeps);
+  Smooth(f, f.phi, f.rhs, options_.post_sweeps, false);
 }
 
 void PoissonMultigrid::Residual(const Array3& rhs, Array3& phi, Array3* residual) const {
@@ -515,18 +600,27 @@ void PoissonMultigrid::Residual(const Array3& rhs, Array3& phi, Array3* residual
 }
 
 PoissonSummary PoissonMultigrid::Solve(Array3& rhs, Array3* phi, double tolerance) {
-  const Level& f = levels_[0];
+  return Solve(rhs, phi, tolerance, false);
+}
+
+PoissonSummary PoissonMultigrid::SolveFromZero(Array3& rhs, Array3* phi, double tolerance) {
+  return Solve(rhs, phi, tolerance, true);
+}
+
+PoissonSummary PoissonMultigrid::Solve(Array3& rhs, Array3* phi, double tolerance, bool zero_guess) {
+  const Level<double>& f = levels_[0];
   assert(rhs.n(0) == f.n[0] && rhs.n(1) == f.n[1] && rhs.n(2) == f.n[2]);
   RemoveMean(f, rhs);
-  PoissonSummary summary = options_.krylov && levels() > 1 ? SolveByKrylov(rhs, phi, tolerance)
-                                                           : SolveByCycles(rhs, phi, tolerance);
+  const bool krylov = options_.krylov && levels() > 1;
+  if (zero_guess && !krylov) phi->Fill(0);
+  PoissonSummary summary = krylov ? SolveByKrylov(rhs, phi, tolerance, zero_guess) : SolveByCycles(rhs, phi, tolerance);
   RemoveMean(f, *phi);
   FillPeriodicGhosts(f, *phi, true);
   return summary;
 }
 
 PoissonSummary PoissonMultigrid::SolveByCycles(Array3& rhs, Array3* phi, double tolerance) {
-  Level& f = levels_[0];
+  Level<double>& f = levels_[0];
   // The finest level works on the caller's arrays (no copies of the two largest fields).
   std::swap(f.rhs, rhs);
   std::swap(f.phi, *phi);
@@ -534,7 +628,7 @@ PoissonSummary PoissonMultigrid::SolveByCycles(Array3& rhs, Array3* phi, double 
   summary.initial_residual = summary.residual = ComputeResidual(f, f.phi, f.rhs, q_);
   summary.cycles = 0;
   while (summary.residual > tolerance && summary.cycles < options_.max_cycles && std::isfinite(summary.residual)) {
-    VCycle(0);
+    VCycle(levels_, 0, false);
     summary.residual = ComputeResidual(f, f.phi, f.rhs, q_);
     ++summary.cycles;
   }
@@ -548,17 +642,49 @@ PoissonSummary PoissonMultigrid::SolveByCycles(Array3& rhs, Array3* phi, double 
 // inner product weighted by cell volume (L is symmetric in it). With q = L p:
 //   α = ⟨z, r⟩ / ⟨p, q⟩,  x += α p,  r −= α q,
 //   β = ⟨z_new, r_new − r_old⟩ / ⟨z_old, r_old⟩ = −α ⟨z_new, q⟩ / ⟨z_old, r_old⟩,  p = z_new + β p.
-// The Polak–Ribière β keeps the iteration convergent though the cycle is not exactly symmetric.
-PoissonSummary PoissonMultigrid::SolveByKrylov(Array3& rhs, Array3* phi, double tolerance) {
-  Level& f = levels_[0];
+// The Polak–Ribière β keeps the iteration convergent though the cycle is not exactly symmetric,
+// and though it runs in float (x, r, p, q and the inner products are double).
+PoissonSummary PoissonMultigrid::SolveByKrylov(Array3& rhs, Array3* phi, double tolerance, bool zero_guess) {
+  const Level<double>& f = levels_[0];
+  Level<float>& m0 = preconditioner_[0];
   const int nx = f.n[0], ny = f.n[1], nz = f.n[2];
   const bool parallel = Parallel(f);
   Array3& x = *phi;
-  Array3& r = f.rhs;  // the cycle's right-hand side
-  Array3& z = f.phi;  // and its solution
-  auto vol = [&](int i, int j, int k) { return f.width[0][i] * f.width[1][j] * f.width[2][k]; };
+  Array3& r = r_;
+  Array3f& rf = m0.rhs;  // the cycle's right-hand side, r in float
+  Array3f& z = m0.phi;   // and its solution
+  // The cycle's right-hand side: r in float.
+  auto round_residual = [&] {
+#pragma omp parallel for collapse(2) schedule(static) if (parallel)
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j) {
+        const double* rr = &r(0, j, k);
+        float* fr = &rf(0, j, k);
+        for (int i = 0; i < nx; ++i) fr[i] = static_cast<float>(rr[i]);
+      }
+  };
+  // From a zero guess r = rhs, and the first update writes x = α p: x is never read before.
+  bool x_is_zero = zero_guess;
+  auto residual_of_zero = [&] {
+    double m = 0;
+#pragma omp parallel for collapse(2) schedule(static) reduction(max : m) if (parallel)
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j) {
+        const double* br = &rhs(0, j, k);
+        double* rr = &r(0, j, k);
+        float* fr = &rf(0, j, k);
+#pragma omp simd reduction(max : m)
+        for (int i = 0; i < nx; ++i) {
+          rr[i] = br[i];
+          fr[i] = static_cast<float>(br[i]);
+          m = std::max(m, std::abs(br[i]));
+        }
+      }
+    return m;
+  };
   PoissonSummary summary;
-  summary.initial_residual = summary.residual = ComputeResidual(f, x, rhs, r);
+  summary.initial_residual = summary.residual = zero_guess ? residual_of_zero() : ComputeResidual(f, x, rhs, r);
+  if (!zero_guess) round_residual();
   summary.cycles = 0;
   while (summary.residual > tolerance && summary.cycles < options_.max_cycles && std::isfinite(summary.residual)) {
     // A (re)start: p = z; later iterations build on it. The recursive residual drifts from the
@@ -567,16 +693,21 @@ PoissonSummary PoissonMultigrid::SolveByKrylov(Array3& rhs, Array3* phi, double 
     bool first = true;
     double recursive = summary.residual;
     while (recursive > 0.5 * tolerance && summary.cycles < options_.max_cycles && std::isfinite(recursive)) {
-      z.Fill(0);
-      VCycle(0);
+      VCycle(preconditioner_, 0, true);
       const auto [rho, zq] = PlaneSums<2>(nz, parallel, [&](int k) {
         double a = 0, b = 0;
-        for (int j = 0; j < ny; ++j)
+        const double* wx = f.width[0].data();
+        for (int j = 0; j < ny; ++j) {
+          const double vyz = f.width[1][j] * f.width[2][k];
+          const float* zr = &z(0, j, k);
+          const double *rr = &r(0, j, k), *qr = &q_(0, j, k);
+#pragma omp simd reduction(+ : a, b)
           for (int i = 0; i < nx; ++i) {
-            const double v = vol(i, j, k);
-            a += v * z(i, j, k) * r(i, j, k);
-            b += v * z(i, j, k) * q_(i, j, k);
+            const double vz = wx[i] * vyz * zr[i];
+            a += vz * rr[i];
+            b += vz * qr[i];
           }
+        }
         return std::array<double, 2>{a, b};
       });
       const double beta = first ? 0.0 : -alpha * zq / rho_old;
@@ -584,28 +715,25 @@ PoissonSummary PoissonMultigrid::SolveByKrylov(Array3& rhs, Array3* phi, double 
       for (int k = 0; k < nz; ++k)
         for (int j = 0; j < ny; ++j) {
           double* pr = &p_(0, j, k);
-          const double* zr = &z(0, j, k);
+          const float* zr = &z(0, j, k);
           for (int i = 0; i < nx; ++i) pr[i] = zr[i] + beta * pr[i];
         }
       // q = L p (a residual with a zero right-hand side, negated) and ⟨p, q⟩.
       FillPeriodicGhosts(f, p_);
       const std::ptrdiff_t sy = p_.stride(1), sz = p_.stride(2);
-      const double *cxm = f.cm[0].data(), *cxp = f.cp[0].data();
+      const double *cxm = f.cm[0].data(), *cxp = f.cp[0].data(), *wx = f.width[0].data();
       const auto [pq] = PlaneSums<1>(nz, parallel, [&](int k) {
         double s = 0;
-        const double* pp = p_.data();
         for (int j = 0; j < ny; ++j) {
           const double cy0 = f.cm[1][j], cy1 = f.cp[1][j], cz0 = f.cm[2][k], cz1 = f.cp[2][k];
           const double vyz = f.width[1][j] * f.width[2][k];
-          const std::ptrdiff_t row = p_.index(0, j, k);
+          const double* pr = p_.data() + p_.index(0, j, k);
           double* qr = &q_(0, j, k);
           for (int i = 0; i < nx; ++i) {
-            const std::ptrdiff_t c = row + i;
-            const double lp = cxm[i] * (pp[c - 1] - pp[c]) + cxp[i] * (pp[c + 1] - pp[c]) +
-                              cy0 * (pp[c - sy] - pp[c]) + cy1 * (pp[c + sy] - pp[c]) + cz0 * (pp[c - sz] - pp[c]) +
-                              cz1 * (pp[c + sz] - pp[c]);
+            const double lp = cxm[i] * (pr[i - 1] - pr[i]) + cxp[i] * (pr[i + 1] - pr[i]) + cy0 * (pr[i - sy] - pr[i]) +
+                              cy1 * (pr[i + sy] - pr[i]) + cz0 * (pr[i - sz] - pr[i]) + cz1 * (pr[i + sz] - pr[i]);
             qr[i] = lp;
-            s += f.width[0][i] * vyz * pp[c] * lp;
+            s += wx[i] * vyz * pr[i] * lp;
           }
         }
         return std::array<double, 1>{s};
@@ -623,18 +751,29 @@ PoissonSummary PoissonMultigrid::SolveByKrylov(Array3& rhs, Array3* phi, double 
         for (int j = 0; j < ny; ++j) {
           double *xr = &x(0, j, k), *rr = &r(0, j, k);
           const double *pr = &p_(0, j, k), *qr = &q_(0, j, k);
+          float* fr = &rf(0, j, k);
+#pragma omp simd reduction(max : m)
           for (int i = 0; i < nx; ++i) {
-            xr[i] += alpha * pr[i];
+            xr[i] = x_is_zero ? alpha * pr[i] : xr[i] + alpha * pr[i];
             rr[i] -= alpha * qr[i];
+            fr[i] = static_cast<float>(rr[i]);
             m = std::max(m, std::abs(rr[i]));
           }
         }
+      if (x_is_zero) ZeroGhosts(f, x);  // the walls' ghosts enter L with zero weight: keep them finite
+      x_is_zero = false;
       recursive = m;
       ++summary.cycles;
     }
+    if (x_is_zero) {  // a breakdown before the first update
+      x.Fill(0);
+      x_is_zero = false;
+    }
     summary.residual = ComputeResidual(f, x, rhs, r);
     if (!std::isfinite(recursive)) break;
+    if (summary.residual > tolerance && summary.cycles < options_.max_cycles) round_residual();  // a restart follows
   }
+  if (x_is_zero) x.Fill(0);  // no iteration was needed
   summary.converged = summary.residual <= tolerance;
   return summary;
 }

@@ -28,8 +28,11 @@
 // points of plane k − 1 are relaxed right after the red points of plane k; OpenMP threads own
 // slabs of planes and finish their two edge planes after a barrier, which gives exactly the
 // values of the two-pass sweep); the residual is restricted as it is computed (never stored);
-// prolongation interpolates a coarse row once per fine row. Reductions are summed plane by plane in
-// a fixed order, so results do not depend on the thread count (bitwise-identical restarts).
+// prolongation interpolates a coarse row once per fine row; a cycle from a zero guess neither
+// zeroes φ nor reads it in its first half-sweep. Inside flexible CG the cycle runs on a float copy
+// of the hierarchy (half the bytes; the outer iteration stays double, so the tolerance means what
+// it did). Reductions are summed plane by plane in a fixed order, so results do not depend on the
+// thread count (bitwise-identical restarts).
 #pragma once
 
 #include <Eigen/Core>
@@ -46,6 +49,7 @@ class PoissonMultigrid : public PoissonSolver {
   explicit PoissonMultigrid(const Grid& grid, MultigridOptions options = {});
 
   PoissonSummary Solve(Array3& rhs, Array3* phi, double tolerance) override;
+  PoissonSummary SolveFromZero(Array3& rhs, Array3* phi, double tolerance) override;
   const char* name() const override { return "multigrid"; }
 
   int levels() const { return static_cast<int>(levels_.size()); }
@@ -55,40 +59,62 @@ class PoissonMultigrid : public PoissonSolver {
   void Residual(const Array3& rhs, Array3& phi, Array3* residual) const;
 
  private:
+  // One level of the hierarchy in precision T: double for plain cycles, float for the levels of
+  // the preconditioner inside flexible CG (the outer iteration, its residual and the tolerance
+  // stay double, so the converged answer is that of the double solver; the cycle only has to
+  // reduce the error by its usual factor, which float does as well, at half the memory traffic).
+  template <typename T>
   struct Level {
     int n[3] = {0, 0, 0};
     bool periodic[3] = {false, false, false};
     bool coarsened[3] = {false, false, false};  // relative to the finer level
     // Relax whole lines along these axes (zebra line Gauss–Seidel) where cells are anisotropic.
     bool lines[3] = {false, false, false};
-    std::vector<double> width[3], cm[3], cp[3];  // coefficients to the lower and upper neighbour
+    std::vector<T> width[3], cm[3], cp[3];  // coefficients to the lower and upper neighbour
     // Prolongation from the next coarser level into this one: fine cell i takes
     // w0·e(c0) + (1 − w0)·e(c1) along each axis.
     std::vector<int> c0[3], c1[3];
-    std::vector<double> w0[3];
-    Array3 phi, rhs;
+    std::vector<T> w0[3];
+    BasicArray3<T> phi, rhs;
   };
-  void FillPeriodicGhosts(const Level& level, Array3& a, bool single_cell_axes = false) const;
-  void FillPlaneGhosts(const Level& level, Array3& a, int k) const;
-  void Smooth(const Level& level, Array3& phi, const Array3& rhs, int sweeps) const;
-  void SmoothPoints(const Level& level, Array3& phi, const Array3& rhs, int sweeps) const;
-  void SmoothLines(const Level& level, Array3& phi, const Array3& rhs, int d) const;
+  template <typename T>
+  using Levels = std::vector<Level<T>>;
+  template <typename T>
+  static void FillPeriodicGhosts(const Level<T>& level, BasicArray3<T>& a, bool single_cell_axes = false);
+  template <typename T>
+  static void FillPeriodicGhostsShared(const Level<T>& level, BasicArray3<T>& a, bool single_cell_axes = false);
+  template <typename T>
+  static void FillPlaneGhosts(const Level<T>& level, BasicArray3<T>& a, int k);
+  // ZERO_GUESS: PHI holds no guess (any values), and the cycle starts from φ = 0.
+  template <typename T>
+  static void Smooth(const Level<T>& level, BasicArray3<T>& phi, const BasicArray3<T>& rhs, int sweeps, bool zero_guess);
+  template <typename T>
+  static void SmoothPoints(const Level<T>& level, BasicArray3<T>& phi, const BasicArray3<T>& rhs, int sweeps, bool zero_guess);
+  template <typename T>
+  static void SmoothLines(const Level<T>& level, BasicArray3<T>& phi, const BasicArray3<T>& rhs, int d);
   // res = rhs − Lφ; returns max |res|.
-  double ComputeResidual(const Level& level, Array3& phi, const Array3& rhs, Array3& res) const;
-  // The coarse right-hand side from the fine residual, and a zero coarse guess.
-  void RestrictResidual(const Level& f, Array3& phi, const Array3& rhs, Level& c) const;
-  void ProlongAndAdd(const Level& c, Level& f) const;
-  double MaxAbs(const Level& level, const Array3& a) const;
-  void RemoveMean(const Level& level, Array3& a) const;
-  void VCycle(int l);
-  void SolveCoarsest();
+  template <typename T>
+  static double ComputeResidual(const Level<T>& level, BasicArray3<T>& phi, const BasicArray3<T>& rhs, BasicArray3<T>& res);
+  // The coarse right-hand side from the fine residual.
+  template <typename T>
+  static void RestrictResidual(const Level<T>& f, BasicArray3<T>& phi, const BasicArray3<T>& rhs, Level<T>& c);
+  template <typename T>
+  static void ProlongAndAdd(const Level<T>& c, Level<T>& f);
+  template <typename T>
+  static void RemoveMean(const Level<T>& level, BasicArray3<T>& a);
+  template <typename T>
+  void VCycle(Levels<T>& levels, int l, bool zero_guess);
+  template <typename T>
+  void SolveCoarsest(Level<T>& c);
   PoissonSummary SolveByCycles(Array3& rhs, Array3* phi, double tolerance);
-  PoissonSummary SolveByKrylov(Array3& rhs, Array3* phi, double tolerance);
+  PoissonSummary Solve(Array3& rhs, Array3* phi, double tolerance, bool zero_guess);
+  PoissonSummary SolveByKrylov(Array3& rhs, Array3* phi, double tolerance, bool zero_guess);
 
   MultigridOptions options_;
-  std::vector<Level> levels_;
+  Levels<double> levels_;  // its arrays are allocated only where plain cycles run on it
+  Levels<float> preconditioner_;  // flexible CG only: the same hierarchy in float
   Eigen::MatrixXd coarsest_inverse_;  // of the coarsest operator with cell 0 pinned; empty: sweeps
-  Array3 p_, q_;  // search direction and L p (flexible CG); q_ is the residual of plain cycles
+  Array3 p_, q_, r_;  // search direction, L p and residual (flexible CG); q_ is the residual of plain cycles
 };
 
 }  // namespace hoverlab::cfd

@@ -45,6 +45,12 @@ class PoissonSolver {
   // is removed in place. PHI holds the first guess (a warm start) and receives the solution, of
   // zero mean, with its periodic ghosts filled.
   virtual PoissonSummary Solve(Array3& rhs, Array3* phi, double tolerance) = 0;
+  // Solve from the first guess φ = 0, whatever PHI holds (the projection's pressure increment):
+  // a solver may then skip the passes that zero PHI and apply L to it.
+  virtual PoissonSummary SolveFromZero(Array3& rhs, Array3* phi, double tolerance) {
+    phi->Fill(0);
+    return Solve(rhs, phi, tolerance);
+  }
   virtual const char* name() const = 0;
 };
 

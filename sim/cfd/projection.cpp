@@ -28,12 +28,15 @@
 // Stability: the convective CFL below ≈ 0.5 and ν dt Σ 4/h² ≤ 1 (checked at the start).
 #include "sim/cfd/projection.h"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <utility>
 #include <vector>
 
 #include "core/input_error.h"
-#include "sim/cfd/diagnostics.h"
 #include "sim/cfd/ghost_cells.h"
 #include "sim/cfd/immersed_boundary.h"
 #include "sim/cfd/momentum.h"
@@ -56,6 +59,66 @@ void FillPeriodicCellGhosts(const Grid& grid, Array3& a) {
         a(hi[0], hi[1], hi[2]) = a(from_hi[0], from_hi[1], from_hi[2]);
       }
   }
+}
+
+// Calls fn(d, j, k, i0) for every row (j, k) of the updated faces of every component d, whose
+// faces are i ∈ [i0, n0); rows run in parallel, the three components of a row together, so the
+// cell-centred fields the components share are read once.
+template <typename Fn>
+void ForFaceRows(const Grid& grid, Fn fn) {
+  const int first[3] = {FirstUpdatedFace(grid.axis[0]), FirstUpdatedFace(grid.axis[1]), FirstUpdatedFace(grid.axis[2])};
+#pragma omp parallel for collapse(2) schedule(static) if (grid.cells() >= kParallelCells)
+  for (int k = 0; k < grid.n(2); ++k)
+    for (int j = 0; j < grid.n(1); ++j) {
+      fn(0, j, k, first[0]);
+      if (j >= first[1]) fn(1, j, k, 0);
+      if (k >= first[2]) fn(2, j, k, 0);
+    }
+}
+
+// Calls fn(j, k) for every row of cells, in parallel.
+template <typename Fn>
+void ForCellRows(const Grid& grid, Fn fn) {
+#pragma omp parallel for collapse(2) schedule(static) if (grid.cells() >= kParallelCells)
+  for (int k = 0; k < grid.n(2); ++k)
+    for (int j = 0; j < grid.n(1); ++j) fn(j, k);
+}
+
+// The face velocities around the cells of row (j, k), for the divergence and the CFL number of
+// diagnostics.h (by reciprocal widths: these run twice a step over every cell).
+class VelocityRow {
+ public:
+  VelocityRow(const Array3 vel[3], const std::vector<double> inv_width[3], int j, int k)
+      : u_(vel[0].data() + vel[0].index(0, j, k)), v_(vel[1].data() + vel[1].index(0, j, k)),
+        w_(vel[2].data() + vel[2].index(0, j, k)), sv_(vel[1].stride(1)), sw_(vel[2].stride(2)),
+        ihx_(inv_width[0].data()), ihy_(inv_width[1][j]), ihz_(inv_width[2][k]) {}
+  double Divergence(int i) const {
+    return (u_[i + 1] - u_[i]) * ihx_[i] + (v_[i + sv_] - v_[i]) * ihy_ + (w_[i + sw_] - w_[i]) * ihz_;
+  }
+  // Σ_d |u_d| / h_d at the centre of cell i.
+  double Convective(int i) const {
+    return 0.5 * (std::abs(u_[i + 1] + u_[i]) * ihx_[i] + std::abs(v_[i + sv_] + v_[i]) * ihy_ +
+                  std::abs(w_[i + sw_] + w_[i]) * ihz_);
+  }
+
+ private:
+  const double *u_, *v_, *w_;
+  std::ptrdiff_t sv_, sw_;
+  const double* ihx_;
+  double ihy_, ihz_;
+};
+
+// a −= scale ∂φ/∂x_d on the faces [i0, n0) of row (j, k) of component d (A points at its i = 0).
+void SubtractGradient(const Array3& phi, int d, int j, int k, int i0, int n0, double scale,
+                      const std::vector<double>& inv_gap, double* a) {
+  const double* p = phi.data() + phi.index(0, j, k);
+  const std::ptrdiff_t sd = phi.stride(d);
+  if (d == 0) {
+    for (int i = i0; i < n0; ++i) a[i] -= scale * (p[i] - p[i - 1]) * inv_gap[i];
+    return;
+  }
+  const double g = scale * inv_gap[d == 1 ? j : k];
+  for (int i = i0; i < n0; ++i) a[i] -= g * (p[i] - p[i - sd]);
 }
 
 double Seconds(std::chrono::steady_clock::time_point since) {
@@ -85,6 +148,10 @@ FlowSolver::FlowSolver(const Grid& grid, const Boundaries& bc, const CfdOptions&
   for (int d = 0; d < 3; ++d) explicit_[d] = state_.vel[d];
   rhs_ = state_.phi;
   dphi_ = state_.phi;
+  for (int d = 0; d < 3; ++d) {
+    inv_gap_[d] = InverseGaps(grid_.axis[d]);
+    for (int i = 0; i < grid_.n(d); ++i) inv_width_[d].push_back(1 / grid_.axis[d].width(i));
+  }
 }
 
 StepStats FlowSolver::ProjectAndMeasure(double t_s, double dt_s, bool incremental) {
@@ -95,48 +162,64 @@ StepStats FlowSolver::ProjectAndMeasure(double t_s, double dt_s, bool incrementa
   FillVelocityGhosts(grid_, bc_, vel);
   if (ghost_cells_) ghost_cells_->ImposeVelocity(vel);
   if (moving_) moving_->ImposeVelocity(vel);
-  Divergence(grid_, vel, &rhs_);
-  for (double& r : rhs_.values()) r /= dt_s;
+  ForCellRows(grid_, [&](int j, int k) {
+    const VelocityRow u(vel, inv_width_, j, k);
+    double* r = &rhs_(0, j, k);
+    for (int i = 0; i < grid_.n(0); ++i) r[i] = u.Divergence(i) / dt_s;
+  });
   StepStats stats;
   stats.seconds_other = Seconds(start);
 
   start = std::chrono::steady_clock::now();
   const double h_min = grid_.min_width();
   const double tolerance = options_.divergence_tolerance * options_.reference_velocity_m_s / (h_min * dt_s);
-  if (incremental) dphi_.Fill(0);  // from zero, so a restart needs only φ
+  // The increment starts from zero, so a restart needs only φ.
   Array3& solved = incremental ? dphi_ : state_.phi;
-  const PoissonSummary ps = poisson_->Solve(rhs_, &solved, tolerance);
+  const PoissonSummary ps =
+      incremental ? poisson_->SolveFromZero(rhs_, &solved, tolerance) : poisson_->Solve(rhs_, &solved, tolerance);
   stats.poisson_cycles = ps.cycles;
   stats.poisson_residual = ps.residual;
   stats.poisson_converged = ps.converged;
   stats.seconds_poisson = Seconds(start);
 
   start = std::chrono::steady_clock::now();
-  const Array3& phi = solved;
-  for (int d = 0; d < 3; ++d) {
-    const Axis& ad = grid_.axis[d];
-    const int first = FirstUpdatedFace(ad);
-    const std::ptrdiff_t sd = phi.stride(d);
-    Array3& a = vel[d];
-    int lo[3] = {0, 0, 0};
-    lo[d] = first;
-#pragma omp parallel for collapse(2) schedule(static) if (grid_.cells() >= kParallelCells)
-    for (int k = lo[2]; k < grid_.n(2); ++k)
-      for (int j = lo[1]; j < grid_.n(1); ++j)
-        for (int i = lo[0]; i < grid_.n(0); ++i) {
-          const int idx[3] = {i, j, k};
-          const std::ptrdiff_t c = phi.index(i, j, k);
-          a(i, j, k) -= dt_s * (phi.data()[c] - phi.data()[c - sd]) / ad.gap(idx[d]);
-        }
-  }
+  ForFaceRows(grid_, [&](int d, int j, int k, int i0) {
+    SubtractGradient(solved, d, j, k, i0, grid_.n(0), dt_s, inv_gap_[d], &vel[d](0, j, k));
+  });
   if (incremental) {
     std::vector<double>& total = state_.phi.values();
     const std::vector<double>& increment = dphi_.values();
-    for (std::size_t c = 0; c < total.size(); ++c) total[c] += increment[c];
+    const long size = static_cast<long>(total.size());
+#pragma omp parallel for schedule(static) if (grid_.cells() >= kParallelCells)
+    for (long c = 0; c < size; ++c) total[c] += increment[c];
   }
   FillVelocityGhosts(grid_, bc_, vel);
-  stats.max_divergence = MaxAbsDivergence(grid_, vel) * h_min / options_.reference_velocity_m_s;
-  stats.cfl = CflNumber(grid_, vel, options_.dt_s);
+  // max |∇·u| and the CFL number Σ_d |u_d| dt / h_d (at cell centres) in one pass; a non-finite
+  // velocity makes the CFL number infinite.
+  std::vector<std::array<double, 2>> plane(grid_.n(2));
+  bool finite = true;
+#pragma omp parallel for schedule(static) reduction(&& : finite) if (grid_.cells() >= kParallelCells)
+  for (int k = 0; k < grid_.n(2); ++k) {
+    double div = 0, cfl = 0;
+    for (int j = 0; j < grid_.n(1); ++j) {
+      const VelocityRow u(vel, inv_width_, j, k);
+#pragma omp simd reduction(max : div, cfl) reduction(&& : finite)
+      for (int i = 0; i < grid_.n(0); ++i) {
+        div = std::max(div, std::abs(u.Divergence(i)));
+        const double c = u.Convective(i);
+        finite = finite && std::isfinite(c);
+        cfl = std::max(cfl, c);
+      }
+    }
+    plane[k] = {div, cfl};
+  }
+  double max_div = 0, max_cfl = 0;
+  for (const auto& [div, cfl] : plane) {
+    max_div = std::max(max_div, div);
+    max_cfl = std::max(max_cfl, cfl);
+  }
+  stats.max_divergence = max_div * h_min / options_.reference_velocity_m_s;
+  stats.cfl = finite ? max_cfl * options_.dt_s : std::numeric_limits<double>::infinity();
   stats.finite = std::isfinite(stats.cfl) && std::isfinite(stats.max_divergence);
   stats.seconds_other += Seconds(start);
   return stats;
@@ -161,28 +244,16 @@ StepStats FlowSolver::Step() {
   const bool incremental = options_.incremental_pressure;
   if (incremental) FillPeriodicCellGhosts(grid_, state_.phi);
   const Array3& phi = state_.phi;
-  for (int d = 0; d < 3; ++d) {
-    int lo[3] = {0, 0, 0};
-    lo[d] = FirstUpdatedFace(grid_.axis[d]);
-    Array3& a = vel[d];
-    const Array3& h = explicit_[d];
-    Array3& h_prev = state_.explicit_prev[d];
-    const Axis& ad = grid_.axis[d];
-    const std::ptrdiff_t sd = phi.stride(d);
-#pragma omp parallel for collapse(2) schedule(static) if (grid_.cells() >= kParallelCells)
-    for (int k = lo[2]; k < grid_.n(2); ++k)
-      for (int j = lo[1]; j < grid_.n(1); ++j)
-        for (int i = lo[0]; i < grid_.n(0); ++i) {
-          const double hn = h(i, j, k);
-          a(i, j, k) += ab2 ? dt * (1.5 * hn - 0.5 * h_prev(i, j, k)) : dt * hn;
-          h_prev(i, j, k) = hn;
-          if (incremental) {
-            const int idx[3] = {i, j, k};
-            const std::ptrdiff_t c = phi.index(i, j, k);
-            a(i, j, k) -= dt * (phi.data()[c] - phi.data()[c - sd]) / ad.gap(idx[d]);
-          }
-        }
-  }
+  const double w_now = ab2 ? 1.5 : 1.0, w_prev = ab2 ? 0.5 : 0.0;
+  ForFaceRows(grid_, [&](int d, int j, int k, int i0) {
+    double* a = &vel[d](0, j, k);
+    const double* h = &explicit_[d](0, j, k);
+    const double* h_prev = &state_.explicit_prev[d](0, j, k);
+    for (int i = i0; i < grid_.n(0); ++i) a[i] += dt * (w_now * h[i] - w_prev * h_prev[i]);
+    if (incremental) SubtractGradient(phi, d, j, k, i0, grid_.n(0), dt, inv_gap_[d], a);
+  });
+  // Hⁿ becomes the history of the next step (the entries off the updated faces are zero in both).
+  for (int d = 0; d < 3; ++d) std::swap(explicit_[d], state_.explicit_prev[d]);
   state_.has_history = true;
   const double seconds_explicit = Seconds(start);
   ++state_.step;

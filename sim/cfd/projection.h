@@ -5,6 +5,7 @@
 
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include "sim/cfd/array3.h"
 #include "sim/cfd/boundary.h"
@@ -77,6 +78,7 @@ class FlowSolver {
   std::unique_ptr<PoissonSolver> poisson_;
   FlowState state_;
   Array3 explicit_[3], rhs_, dphi_;
+  std::vector<double> inv_gap_[3], inv_width_[3];  // 1/gap (momentum.h) and 1/width of each axis
   const GhostCells* ghost_cells_ = nullptr;
   const ImmersedBoundary* moving_ = nullptr;
 };

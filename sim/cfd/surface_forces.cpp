@@ -7,21 +7,24 @@
 #include "sim/cfd/location_grid.h"
 
 namespace hoverlab::cfd {
-namespace {
 
-// Cube root of the volume of the cell holding X.
 double LocalCellSize(const Grid& grid, const Eigen::Vector3d& x) {
-  double v = 1;
+  double w[3], known = 0;
+  int count = 0;
   for (int d = 0; d < 3; ++d) {
+    w[d] = 0;
+    if (grid.n(d) == 1) continue;
     const auto& f = grid.axis[d].faces();
-    const int i = std::clamp(static_cast<int>(std::upper_bound(f.begin(), f.end(), x[d]) - f.begin()) - 1, 0,
-                             grid.n(d) - 1);
-    v *= grid.n(d) == 1 ? std::min({grid.axis[0].width(0), grid.axis[1].width(0)}) : grid.axis[d].width(i);
+    const int i =
+        std::clamp(static_cast<int>(std::upper_bound(f.begin(), f.end(), x[d]) - f.begin()) - 1, 0, grid.n(d) - 1);
+    w[d] = grid.axis[d].width(i);
+    known += w[d];
+    ++count;
   }
+  double v = 1;
+  for (int d = 0; d < 3; ++d) v *= w[d] > 0 ? w[d] : known / count;
   return std::cbrt(v);
 }
-
-}  // namespace
 
 SurfaceForces ComputeSurfaceForces(const Grid& grid, const FlowState& state, const std::vector<TriangleMesh>& bodies,
                                    double density_kg_m3, double nu_m2_s, const Eigen::Vector3d& moment_center_m) {

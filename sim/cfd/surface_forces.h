@@ -29,6 +29,10 @@ struct SurfaceForces {
   Eigen::Vector3d moment_Nm = Eigen::Vector3d::Zero();  // about the moment centre
 };
 
+// The probe spacing near X: the cube root of the volume of the cell holding X (an axis of one
+// cell, a 2D slab's, counts as the mean of the others' widths there).
+double LocalCellSize(const Grid& grid, const Eigen::Vector3d& x);
+
 SurfaceForces ComputeSurfaceForces(const Grid& grid, const FlowState& state, const std::vector<TriangleMesh>& bodies,
                                    double density_kg_m3, double nu_m2_s, const Eigen::Vector3d& moment_center_m);
 

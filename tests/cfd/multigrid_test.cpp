@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -179,6 +180,23 @@ TEST(MultigridTest, KrylovAndPlainCyclesAgree) {
   double d = 0;
   for (std::size_t i = 0; i < phi[0].values().size(); ++i) d = std::max(d, std::abs(phi[0].values()[i] - phi[1].values()[i]));
   EXPECT_LT(d, 0.04 * 2e-9);
+}
+
+// SolveFromZero ignores what φ holds (even NaN, ghosts included) and gives bit for bit the answer
+// of Solve from a zeroed φ, on walls and on a periodic box.
+TEST(MultigridTest, SolveFromZeroIgnoresTheGuess) {
+  for (const bool periodic : {false, true}) {
+    const Grid g = StretchedBox(32, periodic, 0.5);
+    PoissonMultigrid mg(g);
+    Array3 rhs = RandomField(g, 9), rhs_copy = rhs;
+    Array3 zeroed(32, 32, 32), garbage(32, 32, 32, std::numeric_limits<double>::quiet_NaN());
+    const PoissonSummary a = mg.Solve(rhs, &zeroed, 1e-9);
+    const PoissonSummary b = mg.SolveFromZero(rhs_copy, &garbage, 1e-9);
+    ASSERT_TRUE(a.converged && b.converged);
+    EXPECT_EQ(a.cycles, b.cycles);
+    EXPECT_EQ(a.residual, b.residual);
+    EXPECT_EQ(zeroed.values(), garbage.values()) << "periodic " << periodic;
+  }
 }
 
 // A warm start from the solution takes no iteration; the result does not depend on the number of
