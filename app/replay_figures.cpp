@@ -49,6 +49,25 @@ double Offset(const nlohmann::json& fit, const char* key) {
   return fit["fixed"].value(key, 0.0);
 }
 
+// Time, hinge position and posture per row of the table at PATH (the simulation's samples.csv
+// and the CFD's forces.csv name the hinge columns differently).
+std::vector<FlightSample> ReadPostureSeries(const std::string& path, const std::string& hinge_x_column,
+                                            const std::string& hinge_z_column) {
+  const CsvTable table = ReadCsv(path);
+  const auto column = Columns(table, {"t_s", hinge_x_column, hinge_z_column, "body_pitch_deg", "stroke_plane_deg"});
+  std::vector<FlightSample> samples;
+  for (const auto& row : table.rows) {
+    FlightSample s;
+    s.time_s = row[column.at("t_s")];
+    s.hinge_x_m = row[column.at(hinge_x_column)];
+    s.hinge_z_m = row[column.at(hinge_z_column)];
+    s.body_pitch_rad = row[column.at("body_pitch_deg")] / kDegPerRad;
+    s.stroke_plane_rad = row[column.at("stroke_plane_deg")] / kDegPerRad;
+    samples.push_back(s);
+  }
+  return samples;
+}
+
 }  // namespace
 
 nlohmann::json ReadJsonFile(const std::string& path) {
@@ -62,35 +81,13 @@ nlohmann::json ReadJsonFile(const std::string& path) {
 }
 
 std::vector<FlightSample> ReadSimulatedSamples(const std::string& path) {
-  const CsvTable table = ReadCsv(path);
-  const auto column = Columns(table, {"t_s", "x_h_m", "z_h_m", "body_pitch_deg", "stroke_plane_deg"});
-  std::vector<FlightSample> samples;
-  for (const auto& row : table.rows) {
-    FlightSample s;
-    s.time_s = row[column.at("t_s")];
-    s.hinge_x_m = row[column.at("x_h_m")];
-    s.hinge_z_m = row[column.at("z_h_m")];
-    s.body_pitch_rad = row[column.at("body_pitch_deg")] / kDegPerRad;
-    s.stroke_plane_rad = row[column.at("stroke_plane_deg")] / kDegPerRad;
-    samples.push_back(s);
-  }
+  std::vector<FlightSample> samples = ReadPostureSeries(path, "x_h_m", "z_h_m");
   if (samples.size() < 2) throw InputError::In(path, "fewer than two samples");
   return samples;
 }
 
 std::vector<FlightSample> ReadCfdSamples(const std::string& path) {
-  const CsvTable table = ReadCsv(path);
-  const auto column = Columns(table, {"t_s", "hinge_x_m", "hinge_z_m", "body_pitch_deg", "stroke_plane_deg"});
-  std::vector<FlightSample> samples;
-  for (const auto& row : table.rows) {
-    FlightSample s;
-    s.time_s = row[column.at("t_s")];
-    s.hinge_x_m = row[column.at("hinge_x_m")];
-    s.hinge_z_m = row[column.at("hinge_z_m")];
-    s.body_pitch_rad = row[column.at("body_pitch_deg")] / kDegPerRad;
-    s.stroke_plane_rad = row[column.at("stroke_plane_deg")] / kDegPerRad;
-    samples.push_back(s);
-  }
+  std::vector<FlightSample> samples = ReadPostureSeries(path, "hinge_x_m", "hinge_z_m");
   if (samples.empty()) throw InputError::In(path, "no steps");
   return samples;
 }
