@@ -5,7 +5,6 @@
 #include <cassert>
 #include <cmath>
 
-#include "sim/cfd/location_grid.h"
 
 namespace hoverlab::cfd {
 
@@ -14,14 +13,7 @@ std::vector<SurfaceForces> ComputeMovingSurfaceForces(const Grid& grid, const Fl
                                                       const std::vector<RigidMotion>& motions, double density_kg_m3,
                                                       double nu_m2_s, const Eigen::Vector3d& moment_center_m) {
   assert(surfaces.size() == motions.size());
-  const LocationGrid locations[4] = {LocationGrid(grid, 0), LocationGrid(grid, 1), LocationGrid(grid, 2),
-                                     LocationGrid(grid, 3)};
-  auto velocity = [&](const Eigen::Vector3d& x) {
-    Eigen::Vector3d u;
-    for (int c = 0; c < 3; ++c) u[c] = Interpolate(TrilinearStencil(locations[c], x), state.vel[c]);
-    return u;
-  };
-  const double mu = density_kg_m3 * nu_m2_s;
+  const WallProbes probes(grid, state, density_kg_m3, nu_m2_s);
   std::vector<SurfaceForces> out(surfaces.size());
   for (std::size_t part = 0; part < surfaces.size(); ++part) {
     const TriangleMesh& m = surfaces[part];
@@ -29,17 +21,8 @@ std::vector<SurfaceForces> ComputeMovingSurfaceForces(const Grid& grid, const Fl
     SurfaceForces& sum = out[part];
     // The traction at one sample point XS of area AREA.
     auto add = [&](const Eigen::Vector3d& xs, const Eigen::Vector3d& n, double area, double h) {
-      const double d1 = 1.5 * h, d2 = 3 * h, d3 = 4.5 * h;
-      const Eigen::Vector3d x1 = xs + d1 * n, x2 = xs + d2 * n, x3 = xs + d3 * n;
-      const double p1 = density_kg_m3 * Interpolate(TrilinearStencil(locations[3], x1), state.phi);
-      const double p2 = density_kg_m3 * Interpolate(TrilinearStencil(locations[3], x2), state.phi);
-      const double slope = -density_kg_m3 * motion.PointAcceleration(xs).dot(n);
-      const double pw = (d2 * d2 * p1 - d1 * d1 * p2 - slope * d1 * d2 * (d2 - d1)) / (d2 * d2 - d1 * d1);
-      const Eigen::Vector3d uw = motion.PointVelocity(xs);
-      const Eigen::Vector3d dudn =
-          (18 * (velocity(x1) - uw) - 9 * (velocity(x2) - uw) + 2 * (velocity(x3) - uw)) / (9 * h);
-      const Eigen::Vector3d shear = mu * (dudn - dudn.dot(n) * n);
-      const Eigen::Vector3d fp = -pw * n * area, f = fp + shear * area;
+      const Traction traction = probes.At(xs, n, h, motion.PointVelocity(xs), motion.PointAcceleration(xs).dot(n));
+      const Eigen::Vector3d fp = traction.pressure_Pa * area, f = fp + traction.shear_Pa * area;
       sum.pressure_force_N += fp;
       sum.force_N += f;
       sum.moment_Nm += (xs - moment_center_m).cross(f);

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/cfd/location_grid.h"
 
 namespace hoverlab::cfd {
 
@@ -26,17 +25,35 @@ double LocalCellSize(const Grid& grid, const Eigen::Vector3d& x) {
   return std::cbrt(v);
 }
 
+WallProbes::WallProbes(const Grid& grid, const FlowState& state, double density_kg_m3, double nu_m2_s)
+    : state_(state),
+      locations_{LocationGrid(grid, 0), LocationGrid(grid, 1), LocationGrid(grid, 2), LocationGrid(grid, 3)},
+      density_kg_m3_(density_kg_m3),
+      mu_(density_kg_m3 * nu_m2_s) {}
+
+Eigen::Vector3d WallProbes::Velocity(const Eigen::Vector3d& x) const {
+  Eigen::Vector3d u;
+  for (int c = 0; c < 3; ++c) u[c] = Interpolate(TrilinearStencil(locations_[c], x), state_.vel[c]);
+  return u;
+}
+
+Traction WallProbes::At(const Eigen::Vector3d& xs, const Eigen::Vector3d& n, double h,
+                        const Eigen::Vector3d& wall_velocity_m_s, double wall_normal_acceleration_m_s2) const {
+  const double d1 = 1.5 * h, d2 = 3 * h, d3 = 4.5 * h;
+  const Eigen::Vector3d x1 = xs + d1 * n, x2 = xs + d2 * n, x3 = xs + d3 * n;
+  const double p1 = density_kg_m3_ * Interpolate(TrilinearStencil(locations_[3], x1), state_.phi);
+  const double p2 = density_kg_m3_ * Interpolate(TrilinearStencil(locations_[3], x2), state_.phi);
+  const double slope = -density_kg_m3_ * wall_normal_acceleration_m_s2;  // ∂p/∂n at the wall
+  const double pw = (d2 * d2 * p1 - d1 * d1 * p2 - slope * d1 * d2 * (d2 - d1)) / (d2 * d2 - d1 * d1);
+  const Eigen::Vector3d& uw = wall_velocity_m_s;
+  const Eigen::Vector3d dudn = (18 * (Velocity(x1) - uw) - 9 * (Velocity(x2) - uw) + 2 * (Velocity(x3) - uw)) / (9 * h);
+  return {-pw * n, mu_ * (dudn - dudn.dot(n) * n)};
+}
+
 SurfaceForces ComputeSurfaceForces(const Grid& grid, const FlowState& state, const std::vector<TriangleMesh>& bodies,
                                    double density_kg_m3, double nu_m2_s, const Eigen::Vector3d& moment_center_m) {
-  const LocationGrid locations[4] = {LocationGrid(grid, 0), LocationGrid(grid, 1), LocationGrid(grid, 2),
-                                     LocationGrid(grid, 3)};
-  auto velocity = [&](const Eigen::Vector3d& x) {
-    Eigen::Vector3d u;
-    for (int c = 0; c < 3; ++c) u[c] = Interpolate(TrilinearStencil(locations[c], x), state.vel[c]);
-    return u;
-  };
+  const WallProbes probes(grid, state, density_kg_m3, nu_m2_s);
   SurfaceForces out;
-  const double mu = density_kg_m3 * nu_m2_s;
   for (const TriangleMesh& m : bodies)
     for (const Eigen::Vector3i& t : m.triangles) {
       const Eigen::Vector3d &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
@@ -44,14 +61,8 @@ SurfaceForces ComputeSurfaceForces(const Grid& grid, const FlowState& state, con
       const double area = 0.5 * cross.norm();
       if (area == 0) continue;
       const Eigen::Vector3d n = cross.normalized(), xs = (a + b + c) / 3;
-      const double h = LocalCellSize(grid, xs), d1 = 1.5 * h, d2 = 3 * h, d3 = 4.5 * h;
-      const Eigen::Vector3d x1 = xs + d1 * n, x2 = xs + d2 * n, x3 = xs + d3 * n;
-      const double p1 = density_kg_m3 * Interpolate(TrilinearStencil(locations[3], x1), state.phi);
-      const double p2 = density_kg_m3 * Interpolate(TrilinearStencil(locations[3], x2), state.phi);
-      const double pw = (d2 * d2 * p1 - d1 * d1 * p2) / (d2 * d2 - d1 * d1);
-      const Eigen::Vector3d dudn = (18 * velocity(x1) - 9 * velocity(x2) + 2 * velocity(x3)) / (9 * h);
-      const Eigen::Vector3d shear = mu * (dudn - dudn.dot(n) * n);
-      const Eigen::Vector3d fp = -pw * n * area, f = fp + shear * area;
+      const Traction traction = probes.At(xs, n, LocalCellSize(grid, xs));
+      const Eigen::Vector3d fp = traction.pressure_Pa * area, f = fp + traction.shear_Pa * area;
       out.pressure_force_N += fp;
       out.force_N += f;
       out.moment_Nm += (xs - moment_center_m).cross(f);

@@ -19,6 +19,7 @@
 
 #include "sim/cfd/flow_state.h"
 #include "sim/cfd/grid.h"
+#include "sim/cfd/location_grid.h"
 #include "sim/model/mesh.h"
 
 namespace hoverlab::cfd {
@@ -27,6 +28,30 @@ struct SurfaceForces {
   Eigen::Vector3d force_N = Eigen::Vector3d::Zero();
   Eigen::Vector3d pressure_force_N = Eigen::Vector3d::Zero();
   Eigen::Vector3d moment_Nm = Eigen::Vector3d::Zero();  // about the moment centre
+};
+
+// The traction at one surface sample by the probe formulas above: PRESSURE = −p_w n and SHEAR =
+// μ (∂u/∂n)_t, both per unit area. A moving wall (moving_surface_forces.h) passes its velocity,
+// which the cubic is taken relative to, and its normal acceleration, which sets ∂p/∂n there.
+struct Traction {
+  Eigen::Vector3d pressure_Pa, shear_Pa;
+};
+
+class WallProbes {
+ public:
+  // Not owned: STATE must outlive this object.
+  WallProbes(const Grid& grid, const FlowState& state, double density_kg_m3, double nu_m2_s);
+  // At XS with outward normal N and local cell size H.
+  Traction At(const Eigen::Vector3d& xs, const Eigen::Vector3d& n, double h,
+              const Eigen::Vector3d& wall_velocity_m_s = Eigen::Vector3d::Zero(),
+              double wall_normal_acceleration_m_s2 = 0) const;
+
+ private:
+  Eigen::Vector3d Velocity(const Eigen::Vector3d& x) const;
+
+  const FlowState& state_;
+  LocationGrid locations_[4];
+  double density_kg_m3_, mu_;
 };
 
 // The probe spacing near X: the cube root of the volume of the cell holding X (an axis of one
