@@ -22,6 +22,7 @@ add_library(hoverlab_cfd
   moving_body.cpp
   moving_surface_forces.cpp
   moth_bodies.cpp
+  six_dof_dynamics.cpp
   rigid_body_coupling.cpp
   moth_case.cpp
   moth_flow.cpp

@@ -3,6 +3,19 @@
 #include "sim/flight/closed_loop.h"
 
 namespace hoverlab::cfd {
+namespace {
+
+// T_h = T_wb* + T_C of the neurosensory controller (paper Eq. 15) at a Runge–Kutta stage AHEAD
+// of the last node, the stroke plane at ANGLE and RATE there; the delayed values are read from
+// HISTORY as closed_loop.h reads them.
+double NeurosensoryHingeTorque(const ReducedModel& model, const NeurosensoryGains<double>& gains,
+                               const DelayBuffer<double>& history, double angle, double rate, double ahead_s) {
+  const double delayed_rate = history.Lookup(gains.t_C_s, ahead_s, angle, rate).rate;
+  const double delayed_angle = history.Lookup(gains.t_V_s, ahead_s, angle, rate).value;
+  return model.trim_hinge_torque_Nm + NeurosensoryTorque(gains, delayed_rate, delayed_angle, model.stroke_plane0_rad);
+}
+
+}  // namespace
 
 void FreeBody3Dof::Step(const Eigen::Vector2d& force_N, double moment_Nm, double dt) {
   acceleration_m_s2 = force_N / mass_kg + gravity_m_s2;
@@ -11,6 +24,56 @@ void FreeBody3Dof::Step(const Eigen::Vector2d& force_N, double moment_Nm, double
   velocity_m_s += dt * acceleration_m_s2;
   pitch_rad += dt * pitch_rate_rad_s + 0.5 * dt * dt * pitch_acceleration_rad_s2;
   pitch_rate_rad_s += dt * pitch_acceleration_rad_s2;
+}
+
+void FreeBody6Dof::Step(const Eigen::Vector3d& force_N, const Eigen::Vector3d& moment_Nm, double dt) {
+  // Translation: as FreeBody3Dof (exact under the held force).
+  acceleration_m_s2 = force_N / mass_kg + gravity_m_s2;
+  position_m += dt * velocity_m_s + 0.5 * dt * dt * acceleration_m_s2;
+  velocity_m_s += dt * acceleration_m_s2;
+  // Rotation: y = (q, ω), RK4.
+  using Rotation = Eigen::Matrix<double, 7, 1>;
+  const Eigen::Matrix3d& I = inertia_in_body_kg_m2;
+  const auto inverse = I.ldlt();
+  auto rate = [&](const Rotation& y) {
+    const Eigen::Quaterniond q = Eigen::Quaterniond(y[0], y[1], y[2], y[3]).normalized();
+    const Eigen::Vector3d w = y.tail<3>();
+    Rotation dy;
+    dy.head<4>() = QuaternionRate(y.head<4>(), w);
+    dy.tail<3>() = inverse.solve(q.toRotationMatrix().transpose() * moment_Nm - w.cross(I * w));
+    return dy;
+  };
+  Rotation y;
+  y << lab_from_body.w(), lab_from_body.x(), lab_from_body.y(), lab_from_body.z(), angular_velocity_in_body_rad_s;
+  const Rotation k1 = rate(y);
+  const Rotation k2 = rate(y + (0.5 * dt) * k1);
+  const Rotation k3 = rate(y + (0.5 * dt) * k2);
+  const Rotation k4 = rate(y + dt * k3);
+  y += (dt / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  lab_from_body = Eigen::Quaterniond(y[0], y[1], y[2], y[3]).normalized();
+  angular_velocity_in_body_rad_s = y.tail<3>();
+  y.head<4>() << lab_from_body.w(), lab_from_body.x(), lab_from_body.y(), lab_from_body.z();
+  angular_acceleration_in_body_rad_s2 = rate(y).tail<3>();
+}
+
+RigidMotion FreeBody6Dof::Motion() const {
+  RigidMotion m;
+  m.rotation = lab_from_body.toRotationMatrix();
+  m.origin_m = position_m;
+  m.velocity_m_s = velocity_m_s;
+  m.acceleration_m_s2 = acceleration_m_s2;
+  // d(R ω)/dt = R (ω̇ + ω × ω) = R ω̇.
+  m.angular_velocity_rad_s = m.rotation * angular_velocity_in_body_rad_s;
+  m.angular_acceleration_rad_s2 = m.rotation * angular_acceleration_in_body_rad_s2;
+  return m;
+}
+
+Eigen::Vector3d FreeBody6Dof::AngularMomentumInLab() const {
+  return lab_from_body * (inertia_in_body_kg_m2 * angular_velocity_in_body_rad_s);
+}
+
+double FreeBody6Dof::RotationalEnergy() const {
+  return 0.5 * angular_velocity_in_body_rad_s.dot(inertia_in_body_kg_m2 * angular_velocity_in_body_rad_s);
 }
 
 ReducedModel MakeCfdFlightModel(const MothModel& moth, const MassProperties& mass) {
@@ -41,13 +104,8 @@ CoupledMothFlight::CoupledMothFlight(const ReducedModel& model, const Controller
 FlightDynamics<double> CoupledMothFlight::Evaluate(const FlightState<double>& y, const HingeLoads& loads,
                                                    double ahead_s) const {
   double hinge_torque = 0;
-  if (type_ == ControllerType::kNeurosensory) {
-    const double angle = y[kStrokePlane], rate = y[kStrokePlaneRate];
-    const double delayed_rate = history_.Lookup(gains_.t_C_s, ahead_s, angle, rate).rate;
-    const double delayed_angle = history_.Lookup(gains_.t_V_s, ahead_s, angle, rate).value;
-    hinge_torque =
-        model_.trim_hinge_torque_Nm + NeurosensoryTorque(gains_, delayed_rate, delayed_angle, model_.stroke_plane0_rad);
-  }
+  if (type_ == ControllerType::kNeurosensory)
+    hinge_torque = NeurosensoryHingeTorque(model_, gains_, history_, y[kStrokePlane], y[kStrokePlaneRate], ahead_s);
   ExternalLoad<double> load;
   load.force_in_lab_N = loads.force_in_lab_N;
   load.moment_Nm = loads.wing_moment_Nm + loads.body_moment_Nm;
@@ -63,6 +121,44 @@ void CoupledMothFlight::Step(const HingeLoads& loads) {
   state_ += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
   ++steps_;
   history_.Push(state_[kStrokePlane], state_[kStrokePlaneRate]);
+}
+
+CoupledMothFlight6Dof::CoupledMothFlight6Dof(const SixDofMothModel& model, const ControllerSettings& controller,
+                                             double initial_tilt_rad, const Eigen::Vector3d& hinge_m, double dt_s)
+    : model_(model),
+      type_(controller.type),
+      mode_(HingeModeOf(controller.type)),
+      gains_(GainsInSi(controller, model.planar)),
+      dt_s_(dt_s),
+      history_(dt_s) {
+  Perturbation<double> tilt;
+  tilt.initial_tilt_rad = initial_tilt_rad;
+  state_ = SixDofStateFromPlanar(ClosedLoopFlight<double>::InitialState(model_.planar, type_, tilt));
+  state_.segment<3>(kSixHinge) = hinge_m;
+  const StrokePlanePitch beta = StrokePlanePitchOf(state_);
+  history_.Push(beta.angle_rad, beta.rate_rad_s);
+}
+
+SixDofDynamics CoupledMothFlight6Dof::Evaluate(const SixDofState& y, const SixDofLoads& loads, double ahead_s) const {
+  double hinge_torque = 0;
+  if (type_ == ControllerType::kNeurosensory) {
+    const StrokePlanePitch beta = StrokePlanePitchOf(y);
+    hinge_torque = NeurosensoryHingeTorque(model_.planar, gains_, history_, beta.angle_rad, beta.rate_rad_s, ahead_s);
+  }
+  return EvaluateSixDofDynamics(model_, y, mode_, hinge_torque, loads);
+}
+
+void CoupledMothFlight6Dof::Step(const SixDofLoads& loads) {
+  const double h = dt_s_;
+  const SixDofState k1 = Evaluate(state_, loads, 0.0).derivative;
+  const SixDofState k2 = Evaluate(state_ + (0.5 * h) * k1, loads, 0.5 * h).derivative;
+  const SixDofState k3 = Evaluate(state_ + (0.5 * h) * k2, loads, 0.5 * h).derivative;
+  const SixDofState k4 = Evaluate(state_ + h * k3, loads, h).derivative;
+  state_ += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  state_.segment<4>(kSixAttitude).normalize();
+  ++steps_;
+  const StrokePlanePitch beta = StrokePlanePitchOf(state_);
+  history_.Push(beta.angle_rad, beta.rate_rad_s);
 }
 
 }  // namespace hoverlab::cfd

@@ -27,7 +27,8 @@ MassProperties ComputeMassProperties(const MothModel& model) {
   const auto [tail, nose] = BodyExtent(model);
   const int slices = 4000;  // midpoint rule: relative error ~ (1/slices)² away from the tips
   const double dx = (nose - tail) / slices;
-  double volume = 0, first_x = 0, first_z = 0, second_x = 0, second_z = 0;
+  // Also ∫y² dA = πb³c/4 (the slice is centred on y = 0) and ∫xz dA = x z_c πbc, for the tensor.
+  double volume = 0, first_x = 0, first_z = 0, second_x = 0, second_z = 0, second_y = 0, product_xz = 0;
   for (int i = 0; i < slices; ++i) {
     const double x = tail + (i + 0.5) * dx;
     const auto section = BodySectionAt(model, x);
@@ -38,12 +39,21 @@ MassProperties ComputeMassProperties(const MothModel& model) {
     first_z += section->center_z_m * dv;
     second_x += x * x * dv;
     second_z += (section->center_z_m * section->center_z_m + section->half_height_m * section->half_height_m / 4) * dv;
+    second_y += section->half_width_m * section->half_width_m / 4 * dv;
+    product_xz += x * section->center_z_m * dv;
   }
   mp.body_density_kg_m3 = mp.body_mass_kg / volume;
   mp.body_com_in_body_m = Eigen::Vector2d(first_x, first_z) / volume;
   const double var_x = second_x / volume - std::pow(mp.body_com_in_body_m.x(), 2);
   const double var_z = second_z / volume - std::pow(mp.body_com_in_body_m.y(), 2);
+  const double var_y = second_y / volume;
+  const double cov_xz = product_xz / volume - mp.body_com_in_body_m.x() * mp.body_com_in_body_m.y();
   mp.body_pitch_inertia_kg_m2 = mp.body_mass_kg * (var_x + var_z);
+  Eigen::Matrix3d& I_b = mp.body_inertia_in_body_kg_m2;
+  I_b << var_y + var_z, 0, -cov_xz,  //
+      0, var_x + var_z, 0,           //
+      -cov_xz, 0, var_x + var_y;
+  I_b *= mp.body_mass_kg;
 
   // Wings: midpoint quadrature over span × chord × phase.
   const WingDescription& w = model.wing;
@@ -76,7 +86,8 @@ MassProperties ComputeMassProperties(const MothModel& model) {
           // From the trailing edge (−(1 − x̂₀) c) to the leading edge (x̂₀ c) along the chord.
           const double chi = (-(1 - x0) + (j + 0.5) / n_c) * c;
           const double dm = mp.wing_areal_density_kg_m2 * (L / n_r) * (c / n_c) / n_t;  // per wing, per phase
-          const Eigen::Vector3d p = r_hat * L * axes.span + chi * axes.chord;
+          // The root's lateral offset moves y only, which the pitch terms do not see.
+          const Eigen::Vector3d p = Eigen::Vector3d(0, w.root_offset_m, 0) + r_hat * L * axes.span + chi * axes.chord;
           visit(p, dm);
         }
       }
@@ -90,11 +101,20 @@ MassProperties ComputeMassProperties(const MothModel& model) {
   });
   mp.wing_pair_com_in_stroke_plane_m = first / mass;
   // Pass 2: pitch inertia about it (both wings: the mirror has the same x_s, z_s).
+  // The tensor of the pair: the left wing's element at r and its mirror image M r, M = diag(1, −1, 1),
+  // together contribute dm (|r|² 1 − r rᵀ) + M dm (|r|² 1 − r rᵀ) M, which zeroes the xy and yz terms.
   double inertia = 0;
+  Eigen::Matrix3d tensor = Eigen::Matrix3d::Zero();
+  const Eigen::Vector3d com3(mp.wing_pair_com_in_stroke_plane_m.x(), 0, mp.wing_pair_com_in_stroke_plane_m.y());
+  const Eigen::Matrix3d mirror = Eigen::Vector3d(1, -1, 1).asDiagonal();
   for_each_element([&](const Eigen::Vector3d& p, double dm) {
     inertia += 2 * dm * (Eigen::Vector2d(p.x(), p.z()) - mp.wing_pair_com_in_stroke_plane_m).squaredNorm();
+    const Eigen::Vector3d r = p - com3;
+    const Eigen::Matrix3d one = dm * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
+    tensor += one + mirror * one * mirror;
   });
   mp.wing_pair_pitch_inertia_kg_m2 = inertia;
+  mp.wing_pair_inertia_in_stroke_plane_kg_m2 = tensor;
 
   // The whole moth at the hover posture about its centre of mass.
   auto rotate = [](double theta, const Eigen::Vector2d& v) {

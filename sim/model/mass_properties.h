@@ -7,6 +7,12 @@
 //   hinge in the stroke-plane frame (x_s, z_s), pitch inertia I_w about d_w, averaged over the
 //   cycle. Each wing is a thin plate of uniform areal density σ = m_wing / (L c̄) over the
 //   planform, flapping by the model's kinematics; the integrals are taken numerically.
+//
+// For the 6DoF moth (sim/flight/six_dof_dynamics.h) the same integrals give the full inertia
+// tensors, I = ∫ (|r|² 1 − r rᵀ) dm about each centre of mass: the body's in the body frame, the
+// wing pair's (each wing with its root at (0, ±y_r, 0), cycle-averaged like I_w) in the
+// stroke-plane frame. Both are mirror-symmetric in y, so I_xy = I_yz = 0; their (y, y) entries are
+// I_b and I_w.
 #pragma once
 
 #include <Eigen/Core>
@@ -23,6 +29,8 @@ struct MassProperties {
   double wing_pair_mass_kg = 0;
   Eigen::Vector2d wing_pair_com_in_stroke_plane_m = Eigen::Vector2d::Zero();  // d_w
   double wing_pair_pitch_inertia_kg_m2 = 0;                                    // I_w
+  Eigen::Matrix3d body_inertia_in_body_kg_m2 = Eigen::Matrix3d::Zero();        // about d_b; (y, y) = I_b
+  Eigen::Matrix3d wing_pair_inertia_in_stroke_plane_kg_m2 = Eigen::Matrix3d::Zero();  // about d_w; (y, y) = I_w
   double wing_area_m2 = 0;          // one wing
   double wing_areal_density_kg_m2 = 0;
   double r2_over_R = 0;             // second-moment radius of the planform, r̂₂ = √(∫c r² dr / (S R²))

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "sim/cfd/moth_bodies.h"
@@ -131,6 +133,161 @@ TEST(RigidBodyCouplingTest, MothPartsArePlacedAndMovedByTheFlightState) {
   };
   const Eigen::Vector3d v = (at(t + h) - at(t - h)) / (2 * h);
   EXPECT_LT((m[kMothLeftWing].PointVelocity(left) - v).norm(), 1e-5 * v.norm());
+}
+
+
+// An asymmetric body with its principal axes turned away from the body frame (so the full tensor
+// is used), spinning free of torque: the angular momentum in the lab and the kinetic energy are
+// conserved to the integrator's order. RK4 is fourth order: halving dt cuts the error by ≈ 16.
+TEST(RigidBodyCouplingTest, TorqueFreeAsymmetricBodyConservesMomentumAndEnergyToFourthOrder) {
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d I = turn * Eigen::Vector3d(1, 2, 3).asDiagonal() * turn.transpose();
+  double error_L[2], error_E[2];
+  for (int level = 0; level < 2; ++level) {
+    FreeBody6Dof b;
+    b.inertia_in_body_kg_m2 = I;
+    b.angular_velocity_in_body_rad_s = Eigen::Vector3d(0.3, 1.0, -0.5);
+    const Eigen::Vector3d L0 = b.AngularMomentumInLab();
+    const double E0 = b.RotationalEnergy();
+    const double dt = 0.02 / (1 << level);
+    error_L[level] = error_E[level] = 0;
+    for (int n = 0; n < (500 << level); ++n) {  // 10 s, a few tumbles
+      b.Step(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), dt);
+      error_L[level] = std::max(error_L[level], (b.AngularMomentumInLab() - L0).norm() / L0.norm());
+      error_E[level] = std::max(error_E[level], std::abs(b.RotationalEnergy() - E0) / E0);
+    }
+    EXPECT_NEAR(b.lab_from_body.norm(), 1.0, 1e-15);
+  }
+  std::printf("largest relative error over 10 s: |L| %.3g, %.3g (ratio %.1f); E %.3g, %.3g (ratio %.1f)\n", error_L[0],
+              error_L[1], error_L[0] / error_L[1], error_E[0], error_E[1], error_E[0] / error_E[1]);
+  EXPECT_LT(error_L[0], 1e-5);
+  EXPECT_LT(error_E[0], 1e-5);
+  EXPECT_GT(error_L[0] / error_L[1], 12.0);
+  EXPECT_GT(error_E[0] / error_E[1], 12.0);
+}
+
+// Spin about the intermediate axis of I = diag(1, 2, 3) is unstable: linearising Euler's
+// equations about ω = (0, Ω, 0), ω̈₁ = Ω² (I₂ − I₁)(I₃ − I₂)/(I₁ I₃) ω₁, so a small ω₁ = ε grows as
+// ε cosh(λ t), λ = Ω/√3. Spin about the other two axes stays near where it started.
+TEST(RigidBodyCouplingTest, IntermediateAxisSpinIsUnstable) {
+  const double eps = 1e-7, dt = 1e-3, lambda = 1 / std::sqrt(3.0);
+  FreeBody6Dof b;
+  b.inertia_in_body_kg_m2 = Eigen::Vector3d(1, 2, 3).asDiagonal();
+  b.angular_velocity_in_body_rad_s = Eigen::Vector3d(eps, 1, 0);
+  for (int n = 0; n < 10000; ++n) b.Step(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), dt);  // t = 10 s
+  const double grown = b.angular_velocity_in_body_rad_s.x() / eps;
+  std::printf("intermediate axis: perturbation grew %.1f-fold in 10 s, linear theory cosh(10/sqrt 3) = %.1f\n", grown,
+              std::cosh(10 * lambda));
+  EXPECT_NEAR(grown / std::cosh(10 * lambda), 1.0, 1e-3);  // still linear: ε e^{λt} ≈ 1e-5
+  double flipped = 0;
+  for (int n = 0; n < 30000; ++n) {
+    b.Step(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), dt);
+    flipped = std::max(flipped, std::abs(b.angular_velocity_in_body_rad_s.x()));
+  }
+  EXPECT_GT(flipped, 0.1);  // it flips over: O(1), not O(ε)
+  for (int axis : {0, 2}) {
+    FreeBody6Dof s;
+    s.inertia_in_body_kg_m2 = Eigen::Vector3d(1, 2, 3).asDiagonal();
+    s.angular_velocity_in_body_rad_s = Eigen::Vector3d::Unit(axis) + eps * Eigen::Vector3d::Unit(1);
+    double largest = 0;
+    for (int n = 0; n < 20000; ++n) {
+      s.Step(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), dt);
+      largest = std::max(largest, std::abs(s.angular_velocity_in_body_rad_s.y()));
+    }
+    EXPECT_LT(largest, 3 * eps) << axis;  // bounded oscillation: amplitude of order ε
+  }
+}
+
+// From rest, a constant moment M about a principal axis turns the body about that axis by
+// θ = M t²/(2 I) (ω = M t / I is linear in t, which RK4 integrates exactly; the quaternion's
+// angle, quadratic, to O(dt⁴)); a constant force gives the translation's parabola exactly.
+TEST(RigidBodyCouplingTest, ConstantMomentFromRestTurnsAsTheSquareOfTime) {
+  FreeBody6Dof b;
+  b.mass_kg = 2;
+  b.inertia_in_body_kg_m2 = Eigen::Vector3d(1, 2, 3).asDiagonal();
+  b.gravity_m_s2 = Eigen::Vector3d(0, 0, -9.81);
+  const Eigen::Vector3d force(1, -2, 3), moment(0, 0.5, 0);
+  const double dt = 1e-3;
+  for (int n = 0; n < 2000; ++n) b.Step(force, moment, dt);
+  const double t = 2, theta = 0.5 * t * t / (2 * 2);
+  const Eigen::AngleAxisd turned(b.lab_from_body);
+  EXPECT_NEAR(turned.angle() * turned.axis().y(), theta, 1e-12);
+  EXPECT_NEAR(std::abs(turned.axis().y()), 1.0, 1e-15);
+  EXPECT_NEAR(b.angular_velocity_in_body_rad_s.y(), 0.5 * t / 2, 1e-12);
+  const Eigen::Vector3d a = force / 2 + b.gravity_m_s2;
+  EXPECT_LT((b.position_m - 0.5 * a * t * t).norm(), 1e-12);
+  // The placement's motion: lab angular velocity and acceleration about y.
+  const RigidMotion m = b.Motion();
+  EXPECT_NEAR(m.angular_velocity_rad_s.y(), 0.5 * t / 2, 1e-12);
+  EXPECT_NEAR(m.angular_acceleration_rad_s2.y(), 0.25, 1e-12);
+}
+
+// The 6DoF moth flown through the same sequence of symmetric loads as the 3DoF CoupledMothFlight
+// (trim loads with a wingbeat-period oscillation of force and both moments, as the CFD gives
+// them), for every controller: the longitudinal state is the same and nothing leaves the plane.
+// Both solve the same equations by double-precision RK4 from the same start; they differ in
+// the arithmetic (a 7×7 solve in 6DoF, a 2×2 elimination in 3DoF), so they agree to round-off
+// grown by the dynamics over 2000 steps (open loop is unstable): 1e-9 relative, measured ≈ 1e-12.
+TEST(RigidBodyCouplingTest, SixDofMothInSymmetricFlightIsTheThreeDofMoth) {
+  const MothModel moth = LoadMothModel(kModel);
+  const MassProperties mass = ComputeMassProperties(moth);
+  const ReducedModel model = MakeCfdFlightModel(moth, mass);
+  const SixDofMothModel six_model = MakeSixDofMothModel(model, mass);
+  ReducedModel reference = model;
+  SetEquilibriumTrim(&reference);
+  const double weight = model.total_mass_kg() * model.gravity_m_s2, dt = 1e-4;
+  for (ControllerType type : {ControllerType::kOpenLoop, ControllerType::kIdealised, ControllerType::kNeurosensory}) {
+    ControllerSettings settings;
+    settings.type = type;
+    settings.G_C_star = 0.2;
+    settings.G_V_star = 0.1;
+    settings.t_C_star = 0.1;
+    settings.t_V_star = 1;
+    const double tilt = 10 * std::numbers::pi / 180;
+    CoupledMothFlight three(model, settings, tilt, Eigen::Vector2d(0.01, -0.02), dt);
+    CoupledMothFlight6Dof six(six_model, settings, tilt, Eigen::Vector3d(0.01, 0, -0.02), dt);
+    double worst = 0, worst_torque = 0, lateral = 0;
+    for (int n = 0; n < 2000; ++n) {
+      const double phase = 2 * std::numbers::pi * n * dt / model.period_s;
+      HingeLoads loads;
+      loads.force_in_lab_N = Eigen::Vector2d(0.3 * weight * std::sin(phase), weight * (1 + 0.8 * std::cos(2 * phase)));
+      loads.wing_moment_Nm = reference.trim_moment_Nm + 2e-5 * std::sin(2 * phase + 0.3);
+      loads.body_moment_Nm = 1e-6 * std::cos(phase);
+      SixDofLoads loads6;
+      loads6.force_in_lab_N = Eigen::Vector3d(loads.force_in_lab_N.x(), 0, loads.force_in_lab_N.y());
+      loads6.wing_moment_in_lab_Nm = Eigen::Vector3d(0, -loads.wing_moment_Nm, 0);
+      loads6.body_moment_in_lab_Nm = Eigen::Vector3d(0, -loads.body_moment_Nm, 0);
+      const double torque3 = three.ControlTorque(three.Evaluate(loads), loads);
+      const double torque6 = six.ControlTorque(six.Evaluate(loads6));
+      worst_torque = std::max(worst_torque, std::abs(torque6 - torque3) / (std::abs(torque3) + 1e-7));
+      three.Step(loads);
+      six.Step(loads6);
+      const FlightState<double>& y = three.state();
+      const SixDofState& z = six.state();
+      const BodyAttitude body = BodyAttitudeOf(AttitudeOf(z).toRotationMatrix());
+      const StrokePlanePitch beta = StrokePlanePitchOf(z);
+      const double position = std::abs(y[kHingeX]) + std::abs(y[kHingeZ]) + 1e-3;
+      const double speed = std::abs(y[kHingeXRate]) + std::abs(y[kHingeZRate]) + 1e-3;
+      const double rate = std::abs(y[kBodyPitchRate]) + std::abs(y[kStrokePlaneRate]) + 1e-2;
+      worst = std::max({worst, (std::abs(z[kSixHinge] - y[kHingeX]) + std::abs(z[kSixHinge + 2] - y[kHingeZ])) / position,
+                        (std::abs(z[kSixHingeVelocity] - y[kHingeXRate]) +
+                         std::abs(z[kSixHingeVelocity + 2] - y[kHingeZRate])) / speed,
+                        std::abs(body.pitch_rad - y[kBodyPitch]) + std::abs(beta.angle_rad - y[kStrokePlane]),
+                        (std::abs(-z[kSixAngularVelocity + 1] - y[kBodyPitchRate]) +
+                         std::abs(beta.rate_rad_s - y[kStrokePlaneRate])) / rate});
+      lateral = std::max({lateral, std::abs(z[kSixHinge + 1]), std::abs(z[kSixHingeVelocity + 1]),
+                          std::abs(z[kSixAngularVelocity]), std::abs(z[kSixAngularVelocity + 2]), std::abs(body.roll_rad),
+                          std::abs(body.yaw_rad)});
+    }
+    const FlightState<double>& y = three.state();
+    std::printf("%s: after 2000 steps theta_b %.3f deg, beta %.3f deg; largest relative difference %.2g, control "
+                "torque %.2g; lateral %.2g\n",
+                ControllerTypeName(type).c_str(), y[kBodyPitch] * 180 / std::numbers::pi,
+                y[kStrokePlane] * 180 / std::numbers::pi, worst, worst_torque, lateral);
+    EXPECT_LT(worst, 1e-9) << ControllerTypeName(type);
+    EXPECT_LT(worst_torque, 1e-9) << ControllerTypeName(type);
+    EXPECT_EQ(lateral, 0.0) << ControllerTypeName(type);  // exact zeros: nothing couples out of the plane
+  }
 }
 
 }  // namespace
