@@ -9,7 +9,12 @@
 #include <cstdio>
 #include <numbers>
 
+#include "sim/cfd/body_meshes.h"
 #include "sim/cfd/moth_bodies.h"
+#include "sim/cfd/moth_flow.h"
+#include "sim/cfd/moving_body.h"
+#include "sim/cfd/moving_surface_forces.h"
+#include "sim/cfd/projection.h"
 #include "sim/model/mass_properties.h"
 
 namespace hoverlab::cfd {
@@ -288,6 +293,126 @@ TEST(RigidBodyCouplingTest, SixDofMothInSymmetricFlightIsTheThreeDofMoth) {
     EXPECT_LT(worst_torque, 1e-9) << ControllerTypeName(type);
     EXPECT_EQ(lateral, 0.0) << ControllerTypeName(type);  // exact zeros: nothing couples out of the plane
   }
+}
+
+
+// The coupled sphere of coupled_sphere_test.cpp, smaller (24³, R/h = 4, 30 steps), launched
+// obliquely in the x–z plane and spinning about y so that every longitudinal load acts (drag,
+// and the viscous torque that slows the spin), run with FreeBody3Dof and with FreeBody6Dof.
+// - Fed the in-plane loads (F_x, F_z, M_y), the 6DoF body must repeat the 3DoF run: the
+//   translation is the same arithmetic and the rotation differs only by RK4 on the quaternion
+//   against the exact pitch parabola (O(dt⁵) per step, ≈ 1e-11 rad here), so the bodies are
+//   placed within ≈ 1e-11 R of each other and the flows agree to that level: 1e-8 relative.
+// - Fed all the loads, it also moves sideways: the grid and the icosphere are mirror-symmetric
+//   in y and the loads are at t = 0 (F_y/|F| ≈ 1e-16), but from the first flow step on the flow
+//   solver breaks the mirror symmetry at ≈ 1e-4 of the force (measured; the likely source is the
+//   fresh-point fill of moving_body.cpp, whose fixed-point sweeps run in lexicographic order), so
+//   the lateral state reaches ≈ 4e-6 of the launch speed (bounded here at 1e-4); in-plane the
+//   run still agrees with the 3DoF one to ≈ 1e-9 (the sideways offset, ≈ 1e-6 R, moves the
+//   in-plane loads only at second order, by mirror symmetry): 1e-8.
+TEST(RigidBodyCouplingTest, SixDofSphereInTheFlowRepeatsTheThreeDofRun) {
+  const double R = 1, rho = 1, nu = 0.1, dt = 0.02, spin = 1.0;
+  const Eigen::Vector2d launch(0.8, 0.6);  // (x, z), m/s
+  Grid grid;
+  for (int d = 0; d < 3; ++d) grid.axis[d] = Axis(AxisSpec{-3 * R, 3 * R, 24, true, {}}, "axis");
+  Boundaries bc;
+  for (auto& f : bc.face) f.type = BoundaryType::kPeriodic;
+  CfdOptions options;
+  options.density_kg_m3 = rho;
+  options.kinematic_viscosity_m2_s = nu;
+  options.dt_s = dt;
+  options.reference_velocity_m_s = 1;
+  options.divergence_tolerance = 1e-10;
+  options = ForMovingBodies(options);
+  options.Check(grid);
+  const double mass = 4 * rho * 4.0 / 3 * std::numbers::pi * R * R * R, inertia = 0.4 * mass * R * R;
+  struct Sample {
+    Eigen::Vector3d position, velocity;
+    double pitch, pitch_rate, lateral;
+  };
+  // Runs 30 coupled steps; MOVE advances the body under (force, moment about its centre) and
+  // returns its motion and state.
+  auto run = [&](auto&& move) {
+    FlowSolver solver(grid, bc, options);
+    MovingGhostCells ib(grid, {Icosphere(Eigen::Vector3d::Zero(), R, 3)});
+    solver.SetMovingBoundary(&ib);
+    std::vector<Sample> samples;
+    Sample sample{};
+    ib.Place({move(nullptr, &sample)}, nullptr);
+    solver.Project();
+    for (int step = 0; step < 30; ++step) {
+      const SurfaceForces f = ComputeMovingSurfaceForces(grid, solver.state(), ib.surfaces_in_lab(), ib.motions(), rho,
+                                                         nu, ib.motions()[0].origin_m)[0];
+      const RigidMotion m = move(&f, &sample);
+      ib.Place({m}, &solver.state());
+      EXPECT_TRUE(solver.Step().finite);
+      samples.push_back(sample);
+    }
+    return samples;
+  };
+  FreeBody3Dof three;
+  three.mass_kg = mass;
+  three.pitch_inertia_kg_m2 = inertia;
+  three.velocity_m_s = launch;
+  three.pitch_rate_rad_s = spin;
+  const std::vector<Sample> a = run([&](const SurfaceForces* f, Sample* out) {
+    if (f) three.Step(Eigen::Vector2d(f->force_N.x(), f->force_N.z()), -f->moment_Nm.y(), dt);
+    RigidMotion m;
+    m.origin_m = Eigen::Vector3d(three.position_m.x(), 0, three.position_m.y());
+    m.velocity_m_s = Eigen::Vector3d(three.velocity_m_s.x(), 0, three.velocity_m_s.y());
+    m.acceleration_m_s2 = Eigen::Vector3d(three.acceleration_m_s2.x(), 0, three.acceleration_m_s2.y());
+    m.rotation = PitchRotation(three.pitch_rad);
+    m.angular_velocity_rad_s = Eigen::Vector3d(0, -three.pitch_rate_rad_s, 0);
+    m.angular_acceleration_rad_s2 = Eigen::Vector3d(0, -three.pitch_acceleration_rad_s2, 0);
+    *out = {m.origin_m, m.velocity_m_s, three.pitch_rad, three.pitch_rate_rad_s, 0.0};
+    return m;
+  });
+  auto run_six = [&](bool in_plane) {
+    FreeBody6Dof six;
+    six.mass_kg = mass;
+    six.inertia_in_body_kg_m2 = inertia * Eigen::Matrix3d::Identity();
+    six.velocity_m_s = Eigen::Vector3d(launch.x(), 0, launch.y());
+    six.angular_velocity_in_body_rad_s = Eigen::Vector3d(0, -spin, 0);
+    return run([&](const SurfaceForces* f, Sample* out) {
+      if (f && in_plane)
+        six.Step(Eigen::Vector3d(f->force_N.x(), 0, f->force_N.z()), Eigen::Vector3d(0, f->moment_Nm.y(), 0), dt);
+      else if (f)
+        six.Step(f->force_N, f->moment_Nm, dt);
+      const RigidMotion m = six.Motion();
+      const BodyAttitude attitude = BodyAttitudeOf(m.rotation);
+      const Eigen::Vector3d w = six.angular_velocity_in_body_rad_s;
+      *out = {m.origin_m, m.velocity_m_s, attitude.pitch_rad, -w.y(),
+              std::max({std::abs(six.position_m.y()) / R, std::abs(six.velocity_m_s.y()) / launch.norm(),
+                        std::abs(w.x()) / spin, std::abs(w.z()) / spin, std::abs(attitude.roll_rad),
+                        std::abs(attitude.yaw_rad)})};
+      return m;
+    });
+  };
+  struct Difference {
+    double in_plane = 0, lateral = 0;
+  };
+  auto compare = [&](const std::vector<Sample>& b) {
+    Difference d;
+    for (size_t n = 0; n < a.size(); ++n) {
+      auto xz = [](const Eigen::Vector3d& v) { return Eigen::Vector2d(v.x(), v.z()); };
+      d.in_plane = std::max({d.in_plane, (xz(a[n].position) - xz(b[n].position)).norm() / R,
+                             (xz(a[n].velocity) - xz(b[n].velocity)).norm() / launch.norm(),
+                             std::abs(a[n].pitch - b[n].pitch), std::abs(a[n].pitch_rate - b[n].pitch_rate) / spin});
+      d.lateral = std::max(d.lateral, b[n].lateral);
+    }
+    return d;
+  };
+  const Difference planar = compare(run_six(true)), full = compare(run_six(false));
+  std::printf("3DoF: speed %.4f -> %.4f m/s, spin %.4f -> %.4f rad/s; 6DoF - 3DoF (relative): in-plane loads %.2g "
+              "(lateral %.2g), all loads %.2g (lateral %.2g)\n",
+              launch.norm(), a.back().velocity.norm(), spin, a.back().pitch_rate, planar.in_plane, planar.lateral,
+              full.in_plane, full.lateral);
+  EXPECT_LT(a.back().velocity.norm(), 0.97 * launch.norm());  // the flow acted: drag
+  EXPECT_LT(a.back().pitch_rate, 0.99 * spin);               // and the viscous torque
+  EXPECT_LT(planar.in_plane, 1e-8);
+  EXPECT_LT(planar.lateral, 1e-14);
+  EXPECT_LT(full.in_plane, 1e-8);
+  EXPECT_LT(full.lateral, 1e-4);
 }
 
 }  // namespace
