@@ -1,5 +1,6 @@
 #include "app/cfd_moth_run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -38,11 +39,15 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
       "cfd %s: %d x %d x %d cells (%ld), dt %.4g s (%.1f steps per wingbeat), steps 0..%ld, moth %s (%s), "
       "wings %.2f cells thick\n",
       c.name.c_str(), grid.n(0), grid.n(1), grid.n(2), grid.cells(), dt, steps_per_wingbeat, steps, model.name.c_str(),
-      c.moth->motion == cfd::MothCfdSetup::Motion::kFixed ? "body held fixed" : "free", c.moth->wing_thickness_cells);
+      c.moth->motion == cfd::MothCfdSetup::Motion::kFixed ? "body held fixed"
+      : c.moth->dof == 6                                    ? "free in 6DoF"
+                                                            : "free",
+      c.moth->wing_thickness_cells);
 
   AtomicOutputGroup outputs;
   std::ostream& csv = outputs.Open((dir / "forces.csv").string());
-  WriteCsvHeader(csv, {"t_s",
+  const bool six_dof = c.moth->motion == cfd::MothCfdSetup::Motion::kFree && c.moth->dof == 6;
+  std::vector<std::string> columns = {"t_s",
                        "Fx_N",
                        "Fz_N",
                        "Fx_body_N",
@@ -62,7 +67,15 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
                        "ghost_points",
                        "fresh_points",
                        "Fz_walls_on_fluid_N",
-                       "Pz_fluid_Ns"});
+                       "Pz_fluid_Ns"};
+  // The 6DoF moth's lateral states after the longitudinal columns (which keep their places): the
+  // lateral force, the fluid's roll and yaw moments about the hinge (lab x, z), the hinge's
+  // sideways position and speed, the body's roll and yaw (six_dof_dynamics.h: BodyAttitude) and
+  // its angular velocity about the lab x and z axes.
+  if (six_dof)
+    columns.insert(columns.end(), {"Fy_N", "Mx_hinge_Nm", "Mz_hinge_Nm", "hinge_y_m", "hinge_vy_m_s", "body_roll_deg",
+                                   "body_yaw_deg", "body_omega_x_rad_s", "body_omega_z_rad_s"});
+  WriteCsvHeader(csv, columns);
   auto write_fields = [&](long step) {
     WriteFileAtomically((dir / FieldsFileName(step)).string(),
                         cfd::VtkRectilinearGrid(grid, flow.solver().state(), c.options.density_kg_m3,
@@ -70,6 +83,8 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
   };
   std::string outcome = "completed";
   std::vector<double> fz;
+  double largest_roll = 0, largest_yaw = 0, largest_side_force = 0;
+  cfd::BodyAttitude attitude;
   int unconverged = 0;
   const auto start = std::chrono::steady_clock::now();
   while (flow.solver().state().step < steps) {
@@ -85,7 +100,7 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
     const Eigen::Vector3d wings = r.parts[cfd::kMothLeftWing].force_N + r.parts[cfd::kMothRightWing].force_N;
     const Eigen::Vector3d body = r.parts[cfd::kMothBody].force_N;
     const cfd::MothPlacement& p = r.placement_now;
-    WriteCsvRow(csv, {r.time_s,
+    std::vector<double> row = {r.time_s,
                       r.force_N.x(),
                       r.force_N.z(),
                       body.x(),
@@ -105,12 +120,29 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
                       static_cast<double>(r.placement.ghosts),
                       static_cast<double>(r.placement.fresh),
                       r.wall_force_on_fluid_N.z(),
-                      r.fluid_momentum_Ns.z()});
-    if (step % c.output.progress_every == 0 || step == steps)
-      std::printf("step %ld t/T %.3f CFL %.3f Poisson %d%s Fz/W %.3f theta_b %.2f deg beta %.2f deg\n", step,
+                      r.fluid_momentum_Ns.z()};
+    if (six_dof) {
+      const cfd::RigidMotion& frame = *p.body_frame;
+      attitude = cfd::BodyAttitudeOf(frame.rotation);
+      const Eigen::Vector3d moment = r.loads6.body_moment_in_lab_Nm + r.loads6.wing_moment_in_lab_Nm;
+      row.insert(row.end(), {r.force_N.y(), moment.x(), moment.z(), p.hinge_m.y(), frame.velocity_m_s.y(),
+                             attitude.roll_rad * kDegPerRad, attitude.yaw_rad * kDegPerRad,
+                             frame.angular_velocity_rad_s.x(), frame.angular_velocity_rad_s.z()});
+      largest_roll = std::max(largest_roll, std::abs(attitude.roll_rad));
+      largest_yaw = std::max(largest_yaw, std::abs(attitude.yaw_rad));
+      largest_side_force = std::max(largest_side_force, std::abs(r.force_N.y()));
+    }
+    WriteCsvRow(csv, row);
+    if (step % c.output.progress_every == 0 || step == steps) {
+      std::printf("step %ld t/T %.3f CFL %.3f Poisson %d%s Fz/W %.3f theta_b %.2f deg beta %.2f deg", step,
                   r.time_s / period, r.flow.cfl, r.flow.poisson_cycles,
                   r.flow.poisson_converged ? "" : " (not converged)", r.force_N.z() / flow.weight_N(),
                   p.body_pitch_rad * kDegPerRad, p.stroke_plane_rad * kDegPerRad);
+      if (six_dof)
+        std::printf(" roll %.3g deg yaw %.3g deg Fy/W %.2g", attitude.roll_rad * kDegPerRad,
+                    attitude.yaw_rad * kDegPerRad, r.force_N.y() / flow.weight_N());
+      std::printf("\n");
+    }
     if (c.output.fields_every > 0 && step % c.output.fields_every == 0) write_fields(step);
     if (options.progress) options.progress(step, steps);
   }
@@ -135,6 +167,12 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
       summary << ",\n  \"mean_Fz_over_weight_after_first_wingbeat\": "
               << FormatNumber(mean_over(1, beats) / flow.weight_N());
   }
+  if (six_dof)
+    summary << ",\n  \"dof\": 6,\n  \"final_body_roll_deg\": " << FormatNumber(attitude.roll_rad * kDegPerRad)
+            << ",\n  \"final_body_yaw_deg\": " << FormatNumber(attitude.yaw_rad * kDegPerRad)
+            << ",\n  \"largest_abs_body_roll_deg\": " << FormatNumber(largest_roll * kDegPerRad)
+            << ",\n  \"largest_abs_body_yaw_deg\": " << FormatNumber(largest_yaw * kDegPerRad)
+            << ",\n  \"largest_abs_Fy_over_weight\": " << FormatNumber(largest_side_force / flow.weight_N());
   const double per_step = fz.empty() ? 0.0 : seconds / static_cast<double>(fz.size());
   summary << ",\n  \"seconds_per_step\": " << FormatNumber(per_step)
           << ",\n  \"seconds_per_wingbeat\": " << FormatNumber(per_step * steps_per_wingbeat)

@@ -1,6 +1,7 @@
 #include "sim/cfd/moth_bodies.h"
 
 #include <Eigen/Geometry>
+#include <cmath>
 
 #include "sim/model/mass_properties.h"
 #include "sim/model/moth_meshes.h"
@@ -59,16 +60,48 @@ RigidMotion PitchedFrameMotion(const Eigen::Vector3d& origin_m, const Eigen::Vec
 
 std::vector<RigidMotion> MothPartMotions(const MothModel& model, const MothPlacement& p, double t) {
   const RigidMotion body =
-      PitchedFrameMotion(p.hinge_m, p.hinge_velocity_m_s, p.hinge_acceleration_m_s2, p.body_pitch_rad,
-                         p.body_pitch_rate_rad_s, p.body_pitch_acceleration_rad_s2);
+      p.body_frame ? *p.body_frame
+                   : PitchedFrameMotion(p.hinge_m, p.hinge_velocity_m_s, p.hinge_acceleration_m_s2, p.body_pitch_rad,
+                                        p.body_pitch_rate_rad_s, p.body_pitch_acceleration_rad_s2);
   const RigidMotion stroke =
-      PitchedFrameMotion(p.hinge_m, p.hinge_velocity_m_s, p.hinge_acceleration_m_s2, p.stroke_plane_rad,
-                         p.stroke_plane_rate_rad_s, p.stroke_plane_acceleration_rad_s2);
+      p.stroke_frame ? *p.stroke_frame
+                     : PitchedFrameMotion(p.hinge_m, p.hinge_velocity_m_s, p.hinge_acceleration_m_s2,
+                                          p.stroke_plane_rad, p.stroke_plane_rate_rad_s,
+                                          p.stroke_plane_acceleration_rad_s2);
   // Derivatives of the prescribed kinematics by central differences, h = 1e-4 T (rigid_motion.h).
   const double h = 1e-4 * model.period_s;
   const RigidMotion left = DifferentiatePose([&](double s) { return LeftWingPose(model, s); }, t, h);
   const RigidMotion right = DifferentiatePose([&](double s) { return Mirrored(LeftWingPose(model, s)); }, t, h);
   return {body, Compose(stroke, left), Compose(stroke, right)};
+}
+
+MothPlacement SixDofMothPlacement(const SixDofState& y, const SixDofState& dy) {
+  MothPlacement p;
+  RigidMotion body;
+  body.rotation = AttitudeOf(y).toRotationMatrix();
+  body.origin_m = y.segment<3>(kSixHinge);
+  body.velocity_m_s = y.segment<3>(kSixHingeVelocity);
+  body.acceleration_m_s2 = dy.segment<3>(kSixHingeVelocity);
+  body.angular_velocity_rad_s = body.rotation * y.segment<3>(kSixAngularVelocity);
+  body.angular_acceleration_rad_s2 = body.rotation * dy.segment<3>(kSixAngularVelocity);
+  // The stroke plane pitched by φ relative to the body (body_from_stroke = P(φ)).
+  const RigidMotion hinge = PitchedFrameMotion(Eigen::Vector3d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
+                                               y[kSixHingeAngle], y[kSixHingeAngleRate], dy[kSixHingeAngleRate]);
+  p.body_frame = body;
+  p.stroke_frame = Compose(body, hinge);
+  // The longitudinal report: hinge, and the pitch (DESIGN.md §3) of each frame's x axis with its rate.
+  p.hinge_m = body.origin_m;
+  p.hinge_velocity_m_s = Eigen::Vector2d(body.velocity_m_s.x(), body.velocity_m_s.z());
+  p.hinge_acceleration_m_s2 = Eigen::Vector2d(body.acceleration_m_s2.x(), body.acceleration_m_s2.z());
+  auto pitch = [](const RigidMotion& m, double* angle, double* rate) {
+    const Eigen::Vector3d a = m.rotation.col(0), a_dot = m.angular_velocity_rad_s.cross(a);
+    const double horizontal = std::hypot(a.x(), a.y());
+    *angle = std::atan2(a.z(), horizontal);
+    *rate = a_dot.z() / horizontal;
+  };
+  pitch(body, &p.body_pitch_rad, &p.body_pitch_rate_rad_s);
+  pitch(*p.stroke_frame, &p.stroke_plane_rad, &p.stroke_plane_rate_rad_s);
+  return p;
 }
 
 }  // namespace hoverlab::cfd

@@ -11,9 +11,11 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "sim/cfd/rigid_motion.h"
+#include "sim/cfd/six_dof_dynamics.h"
 #include "sim/model/mesh.h"
 #include "sim/model/moth_model.h"
 
@@ -36,6 +38,10 @@ struct MothPlacement {
   Eigen::Vector2d hinge_acceleration_m_s2 = Eigen::Vector2d::Zero();  // (x, z)
   double body_pitch_rad = 0, body_pitch_rate_rad_s = 0, body_pitch_acceleration_rad_s2 = 0;
   double stroke_plane_rad = 0, stroke_plane_rate_rad_s = 0, stroke_plane_acceleration_rad_s2 = 0;
+  // The 6DoF moth: the full motions of the body and stroke-plane frames (lab_from_body,
+  // lab_from_stroke, origins at the hinge). When set, MothPartMotions places the parts by them;
+  // the fields above then only report the hinge and the pitch angles (DESIGN.md §3).
+  std::optional<RigidMotion> body_frame, stroke_frame;
 };
 
 // The motion of a frame pitched by θ about y through a moving point (angular velocity −θ̇ ŷ: the
@@ -43,6 +49,10 @@ struct MothPlacement {
 RigidMotion PitchedFrameMotion(const Eigen::Vector3d& origin_m, const Eigen::Vector2d& velocity_m_s,
                                const Eigen::Vector2d& acceleration_m_s2, double theta_rad, double rate_rad_s,
                                double acceleration_rad_s2);
+
+// The placement of the 6DoF moth (six_dof_dynamics.h) at state Y with derivative DY: both frames
+// set, and the longitudinal fields as their report.
+MothPlacement SixDofMothPlacement(const SixDofState& y, const SixDofState& dy);
 
 // One motion per part of MakeMothParts at time T_S.
 std::vector<RigidMotion> MothPartMotions(const MothModel& model, const MothPlacement& placement, double time_s);

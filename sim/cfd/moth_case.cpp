@@ -21,6 +21,11 @@ MothCfdSetup ParseMothSetup(const JsonObject& o, const std::filesystem::path& fo
   } else if (s.motion == MothCfdSetup::Motion::kFree) {
     o.Fail("controller", "a free moth needs a controller (open_loop, idealised or neurosensory)");
   }
+  if (o.Has("dof")) {
+    if (s.motion == MothCfdSetup::Motion::kFixed) o.Fail("dof", "a body held fixed has no degrees of freedom");
+    s.dof = o.Integer("dof", s.dof);
+    if (s.dof != 3 && s.dof != 6) o.Fail("dof", "expected 3 (x, z, pitch) or 6 (free in space)");
+  }
   s.initial_tilt_deg = o.Number("initial_tilt_deg", 0.0);
   if (!(std::abs(s.initial_tilt_deg) <= 45)) o.Fail("initial_tilt_deg", "expected a tilt in [-45, 45] degrees");
   s.wing_thickness_cells = o.Number("wing_thickness_cells", s.wing_thickness_cells);
@@ -55,6 +60,7 @@ nlohmann::json MothSetupToJson(const MothCfdSetup& s) {
       c["t_V_star"] = s.controller.t_V_star;
     }
     j["controller"] = c;
+    j["dof"] = s.dof;
   }
   j["initial_tilt_deg"] = s.initial_tilt_deg;
   j["wing_thickness_cells"] = s.wing_thickness_cells;

@@ -2,7 +2,11 @@
 // immersed bodies, with its body held fixed or free in the longitudinal plane under a controller.
 //   "moth": { "model": "../moth/manduca_trimmed.json",     the moth model, relative to the case
 //             "hinge_m": [0, 0, 0],                          initial hinge position, lab
-//             "motion": "fixed" | "free",                    body held, or 3DoF (x, z, pitch) coupled
+//             "motion": "fixed" | "free",                    body held, or free and coupled
+//             "dof": 3 | 6,                                  free only: 3 = longitudinal (x, z, pitch),
+//                                                            6 = the body free in space, the stroke
+//                                                            plane on the hinge about its y axis
+//                                                            (six_dof_dynamics.h); default 3
 //             "controller": { "type": "open_loop" | "idealised" | "neurosensory",
 //                             "G_C_star", "G_V_star", "t_C_star", "t_V_star" },   free only
 //             "initial_tilt_deg": 0,                         pitch-up of body and wings at t = 0
@@ -29,6 +33,7 @@ struct MothCfdSetup {
   Eigen::Vector3d hinge_m = Eigen::Vector3d::Zero();
   Motion motion = Motion::kFixed;
   ControllerSettings controller;  // free motion only
+  int dof = 3;                    // free motion only: 3 (CoupledMothFlight) or 6 (CoupledMothFlight6Dof)
   double initial_tilt_deg = 0;
   double wing_thickness_cells = 2;
   MothMeshOptions mesh;  // wing_thickness_m is set from the grid (WingThickness)

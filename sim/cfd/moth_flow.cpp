@@ -22,7 +22,12 @@ MothFlow::MothFlow(const Grid& grid, const Boundaries& bc, const CfdOptions& opt
   bodies_ = std::make_unique<MovingGhostCells>(grid, MakeMothParts(model, mesh));
   solver_.SetMovingBoundary(bodies_.get());
   const double tilt = setup.initial_tilt_deg * std::numbers::pi / 180;
-  if (setup.motion == MothCfdSetup::Motion::kFree) {
+  if (setup.motion == MothCfdSetup::Motion::kFree && setup.dof == 6) {
+    const MassProperties mass = ComputeMassProperties(model);
+    flight6_ = std::make_unique<CoupledMothFlight6Dof>(MakeSixDofMothModel(MakeCfdFlightModel(model, mass), mass),
+                                                       setup.controller, tilt, setup.hinge_m, options.dt_s);
+    placement_ = SixDofMothPlacement(flight6_->state(), flight6_->Evaluate(loads6_).derivative);
+  } else if (setup.motion == MothCfdSetup::Motion::kFree) {
     flight_ =
         std::make_unique<CoupledMothFlight>(MakeCfdFlightModel(model, ComputeMassProperties(model)), setup.controller,
                                             tilt, Eigen::Vector2d(setup.hinge_m.x(), setup.hinge_m.z()), options.dt_s);
@@ -53,6 +58,7 @@ StepStats MothFlow::Start() {
   const StepStats stats = solver_.Project();
   const MothStepRecord record = Measure(stats, placement);
   loads_ = record.loads;
+  loads6_ = record.loads6;
   return stats;
 }
 
@@ -64,12 +70,18 @@ MothStepRecord MothFlow::Step() {
     const FlightDynamics<double> dynamics = flight_->Evaluate(loads_);
     placement_ = PlacementOf(flight_->state(), dynamics.derivative);
     control_torque = flight_->ControlTorque(dynamics, loads_);
+  } else if (flight6_) {
+    flight6_->Step(loads6_);
+    const SixDofDynamics dynamics = flight6_->Evaluate(loads6_);
+    placement_ = SixDofMothPlacement(flight6_->state(), dynamics.derivative);
+    control_torque = flight6_->ControlTorque(dynamics);
   }
   const PlacementStats placement = bodies_->Place(MothPartMotions(model_, placement_, t_next), &solver_.state());
   const StepStats flow = solver_.Step();
   MothStepRecord record = Measure(flow, placement);
   record.control_torque_Nm = control_torque;
   loads_ = record.loads;
+  loads6_ = record.loads6;
   return record;
 }
 
@@ -91,6 +103,9 @@ MothStepRecord MothFlow::Measure(const StepStats& flow, const PlacementStats& pl
   // Nose-up pitch turns x towards z: a rotation about −y.
   r.loads.body_moment_Nm = -parts[kMothBody].moment_Nm.y();
   r.loads.wing_moment_Nm = -(parts[kMothLeftWing].moment_Nm.y() + parts[kMothRightWing].moment_Nm.y());
+  r.loads6.force_in_lab_N = r.force_N;
+  r.loads6.body_moment_in_lab_Nm = parts[kMothBody].moment_Nm;
+  r.loads6.wing_moment_in_lab_Nm = parts[kMothLeftWing].moment_Nm + parts[kMothRightWing].moment_Nm;
   r.wall_force_on_fluid_N =
       WallPressureForceOnFluid(solver_.grid(), solver_.boundaries(), solver_.state(), o.density_kg_m3);
   const std::vector<std::uint8_t>* solid[3] = {&bodies_->solid(0), &bodies_->solid(1), &bodies_->solid(2)};

@@ -1,7 +1,8 @@
 // The flying moth in the flow: the time loop that couples the flow solver (projection.h), the
 // moving immersed parts (moving_body.h, moth_bodies.h) and, for a free moth, the two-body flight
 // dynamics with its controller (rigid_body_coupling.h). One step from tⁿ to tⁿ⁺¹:
-//   1. free moth: the flight state advances under the fluid loads of tⁿ (explicit coupling);
+//   1. free moth: the flight state advances under the fluid loads of tⁿ (explicit coupling; the
+//      longitudinal CoupledMothFlight, or CoupledMothFlight6Dof with the body free in space);
 //   2. body, stroke plane and wings are placed at tⁿ⁺¹ (wings by the prescribed kinematics
 //      relative to the stroke plane), fresh points are filled;
 //   3. the flow takes its step with the parts' velocities on the ghost points;
@@ -34,6 +35,7 @@ struct MothStepRecord {
   SurfaceForces parts[3];                             // body, left wing, right wing; lab frame, moments about the hinge
   Eigen::Vector3d force_N = Eigen::Vector3d::Zero();  // all parts
   HingeLoads loads;                                   // what the flight dynamics receive
+  SixDofLoads loads6;                                 // the same loads in 3D (what the 6DoF moth receives)
   MothPlacement placement_now;
   double control_torque_Nm = 0;  // T_C (free moth), 0 when fixed
   // For the control-volume check of the loads (momentum_balance.h): the walls' pressure force on
@@ -67,8 +69,10 @@ class MothFlow {
   FlowSolver solver_;
   std::unique_ptr<MovingGhostCells> bodies_;
   std::unique_ptr<CoupledMothFlight> flight_;
+  std::unique_ptr<CoupledMothFlight6Dof> flight6_;  // instead of flight_ when the case asks for dof 6
   MothPlacement placement_;
   HingeLoads loads_;
+  SixDofLoads loads6_;
 };
 
 }  // namespace hoverlab::cfd

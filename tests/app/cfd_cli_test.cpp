@@ -175,6 +175,39 @@ TEST(CfdCliTest, AFreeMothWritesAForceRowPerStepAndItsCycleMeans) {
   EXPECT_TRUE(std::filesystem::exists(dir.File("out/fields_000080.vtk")));
 }
 
+// The same moth free in 6DoF ("dof": 6): forces.csv keeps the 3DoF columns in their places (so
+// the replay's readers and the tests above still apply) and adds the lateral states after them;
+// the summary and the effective case say dof 6.
+TEST(CfdCliTest, ASixDofMothAddsItsLateralStatesAfterTheLongitudinalColumns) {
+  TempDir dir;
+  std::string text = TinyMothCase();
+  const std::size_t at = text.find("\"motion\": \"free\",");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at, "\"dof\": 6, ");
+  const auto three = testing::RunHoverlab("cfd --case " + dir.Write("moth3.json", TinyMothCase()) + " --out " +
+                                          dir.File("out3"));
+  const auto six = testing::RunHoverlab("cfd --case " + dir.Write("moth6.json", text) + " --out " + dir.File("out6"));
+  ASSERT_EQ(three.status, 0) << three.output;
+  ASSERT_EQ(six.status, 0) << six.output;
+  EXPECT_NE(six.output.find("(free in 6DoF)"), std::string::npos) << six.output;
+  const CsvTable a = ReadCsv(dir.File("out3/forces.csv")), b = ReadCsv(dir.File("out6/forces.csv"));
+  ASSERT_EQ(b.header.size(), a.header.size() + 9);
+  EXPECT_TRUE(std::equal(a.header.begin(), a.header.end(), b.header.begin()));
+  for (const char* column : {"Fy_N", "Mx_hinge_Nm", "Mz_hinge_Nm", "hinge_y_m", "hinge_vy_m_s", "body_roll_deg",
+                             "body_yaw_deg", "body_omega_x_rad_s", "body_omega_z_rad_s"})
+    EXPECT_NE(std::find(b.header.begin(), b.header.end(), column), b.header.end()) << column;
+  ASSERT_EQ(b.rows.size(), 80u);
+  // The first step's longitudinal placement is the 3DoF one (the lateral loads act from there
+  // on; moth_flow_test.cpp bounds the difference over the wingbeat).
+  const std::size_t pitch = std::find(a.header.begin(), a.header.end(), "body_pitch_deg") - a.header.begin();
+  EXPECT_NEAR(b.rows[0][pitch], a.rows[0][pitch], 1e-9);
+  const auto summary = nlohmann::json::parse(testing::ReadText(dir.File("out6/summary.json")));
+  EXPECT_EQ(summary["dof"], 6);
+  EXPECT_LT(summary["largest_abs_body_roll_deg"].get<double>(), 0.5);
+  const auto effective = nlohmann::json::parse(testing::ReadText(dir.File("out6/case.json")));
+  EXPECT_EQ(effective["moth"]["dof"], 6);
+}
+
 TEST(CfdCliTest, AMothCaseWithAnUnknownKeyExitsWith2NamingIt) {
   TempDir dir;
   std::string text = TinyMothCase();

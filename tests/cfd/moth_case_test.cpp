@@ -72,6 +72,10 @@ TEST(MothCaseTest, BadMothSectionsNameTheKey) {
                 .find("t_C_star"),
             std::string::npos);
   EXPECT_EQ(LoadWithMoth("{" + model + "}"), "");
+  const std::string free = model + ", \"motion\": \"free\", \"controller\": {\"type\": \"idealised\"}";
+  EXPECT_NE(LoadWithMoth("{" + free + ", \"dof\": 5}").find("moth.dof"), std::string::npos);
+  EXPECT_NE(LoadWithMoth("{" + model + ", \"dof\": 6}").find("moth.dof"), std::string::npos);  // fixed body
+  EXPECT_EQ(LoadWithMoth("{" + free + ", \"dof\": 6}"), "");
 }
 
 // The wings the CFD places are the wings the quasi-steady model flies (sim/flight/quasi_steady.cpp):

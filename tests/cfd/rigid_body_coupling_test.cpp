@@ -141,6 +141,47 @@ TEST(RigidBodyCouplingTest, MothPartsArePlacedAndMovedByTheFlightState) {
 }
 
 
+// The 6DoF placement of a symmetric state moves every part exactly as the longitudinal placement
+// of the same state does (MothFlow's PlacementOf for dof 3): the frames by quaternion and
+// composition against PitchedFrameMotion, so round-off.
+TEST(RigidBodyCouplingTest, SixDofPlacementOfASymmetricStateIsTheLongitudinalOne) {
+  const MothModel moth = LoadMothModel(kModel);
+  FlightState<double> y, dy;
+  y << 0.01, -0.005, 0.6, 0.35, 0.1, -0.2, 1.5, 2.0;
+  dy << 0.1, -0.2, 1.5, 2.0, 3.0, -1.0, 40.0, -25.0;
+  MothPlacement planar;
+  planar.hinge_m = Eigen::Vector3d(y[kHingeX], 0, y[kHingeZ]);
+  planar.hinge_velocity_m_s = Eigen::Vector2d(y[kHingeXRate], y[kHingeZRate]);
+  planar.hinge_acceleration_m_s2 = Eigen::Vector2d(dy[kHingeXRate], dy[kHingeZRate]);
+  planar.body_pitch_rad = y[kBodyPitch];
+  planar.body_pitch_rate_rad_s = y[kBodyPitchRate];
+  planar.body_pitch_acceleration_rad_s2 = dy[kBodyPitchRate];
+  planar.stroke_plane_rad = y[kStrokePlane];
+  planar.stroke_plane_rate_rad_s = y[kStrokePlaneRate];
+  planar.stroke_plane_acceleration_rad_s2 = dy[kStrokePlaneRate];
+  SixDofState d6 = SixDofState::Zero();
+  d6.segment<3>(kSixHingeVelocity) = Eigen::Vector3d(dy[kHingeXRate], 0, dy[kHingeZRate]);
+  d6[kSixAngularVelocity + 1] = -dy[kBodyPitchRate];
+  d6[kSixHingeAngleRate] = dy[kStrokePlaneRate] - dy[kBodyPitchRate];
+  const MothPlacement six = SixDofMothPlacement(SixDofStateFromPlanar(y), d6);
+  EXPECT_NEAR(six.body_pitch_rad, planar.body_pitch_rad, 1e-15);
+  EXPECT_NEAR(six.stroke_plane_rad, planar.stroke_plane_rad, 1e-15);
+  EXPECT_NEAR(six.stroke_plane_rate_rad_s, planar.stroke_plane_rate_rad_s, 1e-14);
+  const double t = 0.013;
+  const std::vector<RigidMotion> a = MothPartMotions(moth, planar, t), b = MothPartMotions(moth, six, t);
+  for (int part = 0; part < 3; ++part) {
+    EXPECT_LT((a[part].rotation - b[part].rotation).norm(), 1e-15) << part;
+    EXPECT_LT((a[part].origin_m - b[part].origin_m).norm(), 1e-17) << part;
+    EXPECT_LT((a[part].velocity_m_s - b[part].velocity_m_s).norm(), 1e-13 * a[part].velocity_m_s.norm()) << part;
+    EXPECT_LT((a[part].angular_velocity_rad_s - b[part].angular_velocity_rad_s).norm(),
+              1e-13 * a[part].angular_velocity_rad_s.norm()) << part;
+    EXPECT_LT((a[part].acceleration_m_s2 - b[part].acceleration_m_s2).norm(), 1e-13 * a[part].acceleration_m_s2.norm())
+        << part;
+    EXPECT_LT((a[part].angular_acceleration_rad_s2 - b[part].angular_acceleration_rad_s2).norm(),
+              1e-13 * a[part].angular_acceleration_rad_s2.norm()) << part;
+  }
+}
+
 // An asymmetric body with its principal axes turned away from the body frame (so the full tensor
 // is used), spinning free of torque: the angular momentum in the lab and the kinetic energy are
 // conserved to the integrator's order. RK4 is fourth order: halving dt cuts the error by ≈ 16.
