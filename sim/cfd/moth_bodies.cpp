@@ -75,6 +75,21 @@ std::vector<RigidMotion> MothPartMotions(const MothModel& model, const MothPlace
   return {body, Compose(stroke, left), Compose(stroke, right)};
 }
 
+MothPlacement LongitudinalMothPlacement(const FlightState<double>& y, const FlightState<double>& dy,
+                                        double hinge_y_m) {
+  MothPlacement p;
+  p.hinge_m = Eigen::Vector3d(y[kHingeX], hinge_y_m, y[kHingeZ]);
+  p.hinge_velocity_m_s = Eigen::Vector2d(y[kHingeXRate], y[kHingeZRate]);
+  p.hinge_acceleration_m_s2 = Eigen::Vector2d(dy[kHingeXRate], dy[kHingeZRate]);
+  p.body_pitch_rad = y[kBodyPitch];
+  p.body_pitch_rate_rad_s = y[kBodyPitchRate];
+  p.body_pitch_acceleration_rad_s2 = dy[kBodyPitchRate];
+  p.stroke_plane_rad = y[kStrokePlane];
+  p.stroke_plane_rate_rad_s = y[kStrokePlaneRate];
+  p.stroke_plane_acceleration_rad_s2 = dy[kStrokePlaneRate];
+  return p;
+}
+
 MothPlacement SixDofMothPlacement(const SixDofState& y, const SixDofState& dy) {
   MothPlacement p;
   RigidMotion body;

@@ -50,6 +50,9 @@ RigidMotion PitchedFrameMotion(const Eigen::Vector3d& origin_m, const Eigen::Vec
                                const Eigen::Vector2d& acceleration_m_s2, double theta_rad, double rate_rad_s,
                                double acceleration_rad_s2);
 
+// The placement of the longitudinal moth at state Y (two_body_dynamics.h) with derivative DY, the
+// hinge at lateral position HINGE_Y.
+MothPlacement LongitudinalMothPlacement(const FlightState<double>& y, const FlightState<double>& dy, double hinge_y_m);
 // The placement of the 6DoF moth (six_dof_dynamics.h) at state Y with derivative DY: both frames
 // set, and the longitudinal fields as their report.
 MothPlacement SixDofMothPlacement(const SixDofState& y, const SixDofState& dy);

@@ -40,17 +40,7 @@ MothFlow::MothFlow(const Grid& grid, const Boundaries& bc, const CfdOptions& opt
 }
 
 MothPlacement MothFlow::PlacementOf(const FlightState<double>& y, const FlightState<double>& dy) const {
-  MothPlacement p;
-  p.hinge_m = Eigen::Vector3d(y[kHingeX], setup_.hinge_m.y(), y[kHingeZ]);
-  p.hinge_velocity_m_s = Eigen::Vector2d(y[kHingeXRate], y[kHingeZRate]);
-  p.hinge_acceleration_m_s2 = Eigen::Vector2d(dy[kHingeXRate], dy[kHingeZRate]);
-  p.body_pitch_rad = y[kBodyPitch];
-  p.body_pitch_rate_rad_s = y[kBodyPitchRate];
-  p.body_pitch_acceleration_rad_s2 = dy[kBodyPitchRate];
-  p.stroke_plane_rad = y[kStrokePlane];
-  p.stroke_plane_rate_rad_s = y[kStrokePlaneRate];
-  p.stroke_plane_acceleration_rad_s2 = dy[kStrokePlaneRate];
-  return p;
+  return LongitudinalMothPlacement(y, dy, setup_.hinge_m.y());
 }
 
 StepStats MothFlow::Start() {

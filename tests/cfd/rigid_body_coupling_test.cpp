@@ -22,6 +22,17 @@ namespace {
 
 const std::string kModel = std::string(HOVERLAB_DATA_DIR) + "/moth/manduca_trimmed.json";
 
+// The controller of TYPE, with Case 1's gains where it has gains.
+ControllerSettings Case1Controller(ControllerType type) {
+  ControllerSettings settings;
+  settings.type = type;
+  settings.G_C_star = 0.2;
+  settings.G_V_star = 0.1;
+  settings.t_C_star = 0.1;
+  settings.t_V_star = 1;
+  return settings;
+}
+
 // Under a constant load the motion is a parabola; the integrator holds the load over the step
 // and so must reproduce it to rounding after any number of steps.
 TEST(RigidBodyCouplingTest, FreeBodyFollowsTheParabolaOfAConstantLoad) {
@@ -52,12 +63,7 @@ TEST(RigidBodyCouplingTest, TrimLoadsHoldTheHoverPostureForEveryController) {
   trim.force_in_lab_N = Eigen::Vector2d(0, model.total_mass_kg() * model.gravity_m_s2);
   trim.wing_moment_Nm = reference.trim_moment_Nm;
   for (ControllerType type : {ControllerType::kOpenLoop, ControllerType::kIdealised, ControllerType::kNeurosensory}) {
-    ControllerSettings settings;
-    settings.type = type;
-    settings.G_C_star = 0.2;
-    settings.G_V_star = 0.1;
-    settings.t_C_star = 0.1;
-    settings.t_V_star = 1;
+    const ControllerSettings settings = Case1Controller(type);
     CoupledMothFlight flight(model, settings, 0.0, Eigen::Vector2d(0.01, -0.02), 1e-4);
     for (int n = 0; n < 400; ++n) flight.Step(trim);
     const FlightState<double>& y = flight.state();
@@ -142,23 +148,14 @@ TEST(RigidBodyCouplingTest, MothPartsArePlacedAndMovedByTheFlightState) {
 
 
 // The 6DoF placement of a symmetric state moves every part exactly as the longitudinal placement
-// of the same state does (MothFlow's PlacementOf for dof 3): the frames by quaternion and
+// of the same state does (LongitudinalMothPlacement, MothFlow's for dof 3): the frames by quaternion and
 // composition against PitchedFrameMotion, so round-off.
 TEST(RigidBodyCouplingTest, SixDofPlacementOfASymmetricStateIsTheLongitudinalOne) {
   const MothModel moth = LoadMothModel(kModel);
   FlightState<double> y, dy;
   y << 0.01, -0.005, 0.6, 0.35, 0.1, -0.2, 1.5, 2.0;
   dy << 0.1, -0.2, 1.5, 2.0, 3.0, -1.0, 40.0, -25.0;
-  MothPlacement planar;
-  planar.hinge_m = Eigen::Vector3d(y[kHingeX], 0, y[kHingeZ]);
-  planar.hinge_velocity_m_s = Eigen::Vector2d(y[kHingeXRate], y[kHingeZRate]);
-  planar.hinge_acceleration_m_s2 = Eigen::Vector2d(dy[kHingeXRate], dy[kHingeZRate]);
-  planar.body_pitch_rad = y[kBodyPitch];
-  planar.body_pitch_rate_rad_s = y[kBodyPitchRate];
-  planar.body_pitch_acceleration_rad_s2 = dy[kBodyPitchRate];
-  planar.stroke_plane_rad = y[kStrokePlane];
-  planar.stroke_plane_rate_rad_s = y[kStrokePlaneRate];
-  planar.stroke_plane_acceleration_rad_s2 = dy[kStrokePlaneRate];
+  const MothPlacement planar = LongitudinalMothPlacement(y, dy, 0.0);
   SixDofState d6 = SixDofState::Zero();
   d6.segment<3>(kSixHingeVelocity) = Eigen::Vector3d(dy[kHingeXRate], 0, dy[kHingeZRate]);
   d6[kSixAngularVelocity + 1] = -dy[kBodyPitchRate];
@@ -283,12 +280,7 @@ TEST(RigidBodyCouplingTest, SixDofMothInSymmetricFlightIsTheThreeDofMoth) {
   SetEquilibriumTrim(&reference);
   const double weight = model.total_mass_kg() * model.gravity_m_s2, dt = 1e-4;
   for (ControllerType type : {ControllerType::kOpenLoop, ControllerType::kIdealised, ControllerType::kNeurosensory}) {
-    ControllerSettings settings;
-    settings.type = type;
-    settings.G_C_star = 0.2;
-    settings.G_V_star = 0.1;
-    settings.t_C_star = 0.1;
-    settings.t_V_star = 1;
+    const ControllerSettings settings = Case1Controller(type);
     const double tilt = 10 * std::numbers::pi / 180;
     CoupledMothFlight three(model, settings, tilt, Eigen::Vector2d(0.01, -0.02), dt);
     CoupledMothFlight6Dof six(six_model, settings, tilt, Eigen::Vector3d(0.01, 0, -0.02), dt);
