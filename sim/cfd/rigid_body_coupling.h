@@ -25,7 +25,7 @@
 //   joined to the body by the hinge about its lateral axis, the same hinge torque and controllers
 //   acting on the stroke plane's pitch in the lab; it takes the fluid moments as 3-vectors, so M_b
 //   needs no trick and its hinge torque is the true one. In symmetric flight it is
-//   CoupledMothFlight (tests/cfd/six_dof_dynamics_test.cpp).
+//   CoupledMothFlight (tests/cfd/rigid_body_coupling_test.cpp, six_dof_dynamics_test.cpp).
 #pragma once
 
 #include <Eigen/Core>
