@@ -4,7 +4,7 @@
 
 namespace hoverlab::cfd {
 
-LocationGrid::LocationGrid(const Grid& grid, int c) {
+LocationGrid::LocationGrid(const Grid& grid, int c) : location(c) {
   for (int d = 0; d < 3; ++d) {
     const Axis& a = grid.axis[d];
     if (d == c)
@@ -14,7 +14,10 @@ LocationGrid::LocationGrid(const Grid& grid, int c) {
   }
 }
 
-Stencil TrilinearStencil(const LocationGrid& g, const Eigen::Vector3d& x) {
+namespace {
+
+// The stencil whose lower corner is LO (clamped into the grid), with weights from X.
+Stencil StencilFromLower(const LocationGrid& g, const Eigen::Vector3d& x, const int last_at_or_below[3]) {
   int lo[3];
   double t[3];
   for (int d = 0; d < 3; ++d) {
@@ -24,8 +27,7 @@ Stencil TrilinearStencil(const LocationGrid& g, const Eigen::Vector3d& x) {
       t[d] = 0;
       continue;
     }
-    const auto it = std::upper_bound(c.begin(), c.end(), x[d]);
-    lo[d] = std::clamp(static_cast<int>(it - c.begin()) - 1, 0, static_cast<int>(c.size()) - 2);
+    lo[d] = std::clamp(last_at_or_below[d], 0, static_cast<int>(c.size()) - 2);
     t[d] = std::clamp((x[d] - c[lo[d]]) / (c[lo[d] + 1] - c[lo[d]]), 0.0, 1.0);
   }
   Stencil s;
@@ -40,6 +42,37 @@ Stencil TrilinearStencil(const LocationGrid& g, const Eigen::Vector3d& x) {
     s.weight[m] = w;
   }
   return s;
+}
+
+int LastAtOrBelow(const std::vector<double>& c, double x) {
+  return static_cast<int>(std::upper_bound(c.begin(), c.end(), x) - c.begin()) - 1;
+}
+
+}  // namespace
+
+Stencil TrilinearStencil(const LocationGrid& g, const Eigen::Vector3d& x) {
+  int below[3];
+  for (int d = 0; d < 3; ++d) below[d] = LastAtOrBelow(g.coord[d], x[d]);
+  return StencilFromLower(g, x, below);
+}
+
+Stencil TrilinearStencil(const LocationGrid& g, const Eigen::Vector3d& x, const int cell[3]) {
+  int below[3];
+  for (int d = 0; d < 3; ++d) {
+    if (d == g.location) {
+      below[d] = cell[d];
+      continue;
+    }
+    // Centres: centre i sits between faces i and i + 1.
+    const auto& c = g.coord[d];
+    const int i = cell[d];
+    below[d] = i >= 0 && i < static_cast<int>(c.size()) && c[i] <= x[d] ? i : i - 1;
+  }
+  return StencilFromLower(g, x, below);
+}
+
+void FaceCells(const LocationGrid faces[3], const Eigen::Vector3d& x, int cell[3]) {
+  for (int d = 0; d < 3; ++d) cell[d] = LastAtOrBelow(faces[d].coord[d], x[d]);
 }
 
 double Interpolate(const Stencil& s, const Array3& a) {

@@ -15,6 +15,7 @@ namespace hoverlab::cfd {
 struct LocationGrid {
   LocationGrid(const Grid& grid, int c);
   std::vector<double> coord[3];  // increasing; the Array3 of this location has coord[d].size() points along d
+  int location = 3;              // c
   int n(int d) const { return static_cast<int>(coord[d].size()); }
   Eigen::Vector3d Point(int i, int j, int k) const { return {coord[0][i], coord[1][j], coord[2][k]}; }
 };
@@ -26,6 +27,14 @@ struct Stencil {
 
 // The eight points around X (clamped into the grid, so a point outside takes the nearest face).
 Stencil TrilinearStencil(const LocationGrid& g, const Eigen::Vector3d& x);
+// The same from the cells of X found once for all four locations: CELL[d] is the index of the
+// last face of axis d at or below x_d (−1 below the first face), as FaceCells gives it. A point
+// between faces i and i + 1 lies between centres i − 1 and i, or i and i + 1, so one search
+// serves the faces and the centres of an axis.
+Stencil TrilinearStencil(const LocationGrid& g, const Eigen::Vector3d& x, const int cell[3]);
+// CELL for X from the face coordinates of the four locations' grids (FACES[d] = location d's
+// coordinates along d).
+void FaceCells(const LocationGrid faces[3], const Eigen::Vector3d& x, int cell[3]);
 double Interpolate(const Stencil& s, const Array3& a);
 
 }  // namespace hoverlab::cfd

@@ -40,6 +40,30 @@ double LocalSpacing(const LocationGrid& g, const int idx[3]) {
 
 }  // namespace
 
+void MovingGhostCells::PointBox::Add(int i, int j, int k) {
+  const int idx[3] = {i, j, k};
+  for (int d = 0; d < 3; ++d) {
+    lo[d] = std::min(lo[d], idx[d]);
+    hi[d] = std::max(hi[d], idx[d] + 1);
+  }
+}
+
+void MovingGhostCells::PointBox::Add(const PointBox& other) {
+  if (other.empty()) return;
+  for (int d = 0; d < 3; ++d) {
+    lo[d] = std::min(lo[d], other.lo[d]);
+    hi[d] = std::max(hi[d], other.hi[d]);
+  }
+}
+
+void MovingGhostCells::PointBox::Grow(int points, const int n[3]) {
+  if (empty()) return;
+  for (int d = 0; d < 3; ++d) {
+    lo[d] = std::max(lo[d] - points, 0);
+    hi[d] = std::min(hi[d] + points, n[d]);
+  }
+}
+
 MovingGhostCells::MovingGhostCells(const Grid& grid, std::vector<TriangleMesh> parts)
     : grid_(grid), parts_(std::move(parts)) {
   assert(parts_.size() < 127);
@@ -47,7 +71,7 @@ MovingGhostCells::MovingGhostCells(const Grid& grid, std::vector<TriangleMesh> p
   surfaces_in_lab_ = parts_;
   motions_.assign(parts_.size(), RigidMotion{});
   for (int c = 0; c < 3; ++c) {
-    Location loc{LocationGrid(grid, c), {}, {}, {}, {}, {}, {}};
+    Location loc{LocationGrid(grid, c), {}, {}, {}, {}, {}, {}, {}};
     const Shape shape(loc.points);
     const std::size_t size = static_cast<std::size_t>(shape.s2) * (shape.n[2] + 2);
     loc.solid.assign(size, 0);
@@ -73,14 +97,25 @@ void MovingGhostCells::PlaceLocation(int c, FlowState* state, PlacementStats* st
   Location& loc = location_[c];
   const LocationGrid& g = loc.points;
   const Shape shape(g);
-  const std::vector<std::uint8_t> was_solid = loc.solid;
-  std::fill(loc.owner.begin(), loc.owner.end(), -1);
-  for (int k = static_cast<int>(parts_.size()) - 1; k >= 0; --k) {
-    const std::vector<std::uint8_t> inside = TagInside(g, {surfaces_in_lab_[k]});
-    for (std::size_t p = 0; p < inside.size(); ++p)
-      if (inside[p]) loc.owner[p] = static_cast<std::int8_t>(k);  // the lowest-numbered part wins
-  }
-  for (std::size_t p = 0; p < loc.owner.size(); ++p) loc.solid[p] = loc.owner[p] >= 0;
+  // Only the points in the box of the parts now, and of the solid points of the last placement,
+  // can be solid, fresh or dead; everything outside is fluid and stays so.
+  for (int k = loc.box.lo[2]; k < loc.box.hi[2]; ++k)
+    for (int j = loc.box.lo[1]; j < loc.box.hi[1]; ++j) {
+      std::int8_t* row = &loc.owner[shape.Index(0, j, k)];
+      std::fill(row + loc.box.lo[0], row + loc.box.hi[0], -1);
+    }
+  PointBox now;
+  for (int part = static_cast<int>(parts_.size()) - 1; part >= 0; --part)
+    for (const std::ptrdiff_t p : InsidePoints(g, surfaces_in_lab_[part])) {
+      loc.owner[p] = static_cast<std::int8_t>(part);  // the lowest-numbered part wins
+      now.Add(static_cast<int>(p % shape.s1) - 1, static_cast<int>((p % shape.s2) / shape.s1) - 1,
+              static_cast<int>(p / shape.s2) - 1);
+    }
+  // The points to visit: both boxes and their neighbours (a ghost's fluid neighbour).
+  PointBox visit = loc.box;
+  visit.Add(now);
+  visit.Grow(1, shape.n);
+  loc.box = now;
 
   auto nearest_in = [&](int part, const Eigen::Vector3d& x) {
     const RigidMotion& m = motions_[part];
@@ -96,19 +131,22 @@ void MovingGhostCells::PlaceLocation(int c, FlowState* state, PlacementStats* st
     }
   };
 
-  loc.deep.clear();
-  loc.deep_velocity.clear();
-  loc.ghosts.clear();
-  loc.fresh.clear();
-  std::vector<Fresh> fresh;
-  for (int k = 0; k < g.n(2); ++k)
-    for (int j = 0; j < g.n(1); ++j)
-      for (int i = 0; i < g.n(0); ++i) {
+  // The planes of the box in parallel, each into its own lists, joined in plane order (the
+  // order of a serial sweep, which the fixed-point sweeps below and ImposeVelocity follow).
+  const int planes = visit.empty() ? 0 : visit.hi[2] - visit.lo[2];
+  std::vector<PlaneLists> lists(planes);
+#pragma omp parallel for schedule(dynamic, 1) if (planes > 1)
+  for (int plane = 0; plane < planes; ++plane) {
+    PlaneLists& out = lists[plane];
+    const int k = visit.lo[2] + plane;
+    for (int j = visit.lo[1]; j < visit.hi[1]; ++j)
+      for (int i = visit.lo[0]; i < visit.hi[0]; ++i) {
         const std::ptrdiff_t p = shape.Index(i, j, k);
         const int idx[3] = {i, j, k};
-        const Eigen::Vector3d x = g.Point(i, j, k);
-        if (!loc.solid[p]) {
-          if (!was_solid[p] || state == nullptr) continue;
+        const bool was_solid = loc.solid[p] != 0;  // solid is still that of the last placement
+        if (loc.owner[p] < 0) {
+          if (!was_solid || state == nullptr) continue;
+          const Eigen::Vector3d x = g.Point(i, j, k);
           // Fresh: on the normal from the nearest surface point of any part.
           NearestPoint best;
           best.distance_m = std::numeric_limits<double>::infinity();
@@ -125,23 +163,23 @@ void MovingGhostCells::PlaceLocation(int c, FlowState* state, PlacementStats* st
           f.wall_velocity = m.PointVelocity(best.point)[c];
           f.lambda = best.distance_m / (best.distance_m + h);
           stencil(best.point + (best.distance_m + h) * n, f.nodes, f.weights);
-          fresh.push_back(f);
-          loc.fresh.push_back(p);
+          out.fresh.push_back(f);
           continue;
         }
-        if (!was_solid[p]) ++stats->dead;
-        ++stats->solid;
+        if (!was_solid) ++out.dead;
+        ++out.solid;
         bool ghost = false;
         for (int d = 0; d < 3 && !ghost; ++d)
           for (int side = -1; side <= 1 && !ghost; side += 2) {
             const int q = idx[d] + side;
             if (q < 0 || q >= g.n(d)) continue;
-            ghost = !loc.solid[p + side * shape.Stride(d)];
+            ghost = loc.owner[p + side * shape.Stride(d)] < 0;
           }
+        const Eigen::Vector3d x = g.Point(i, j, k);
         const RigidMotion& m = motions_[loc.owner[p]];
         if (!ghost) {
-          loc.deep.push_back(p);
-          loc.deep_velocity.push_back(m.PointVelocity(x)[c]);
+          out.deep.push_back(p);
+          out.deep_velocity.push_back(m.PointVelocity(x)[c]);
           continue;
         }
         const NearestPoint bi = nearest_in(loc.owner[p], x);
@@ -149,7 +187,28 @@ void MovingGhostCells::PlaceLocation(int c, FlowState* state, PlacementStats* st
         gh.index = p;
         gh.wall_velocity = m.PointVelocity(bi.point)[c];
         stencil(2 * bi.point - x, gh.nodes, gh.weights);
-        loc.ghosts.push_back(gh);
+        out.ghosts.push_back(gh);
+      }
+  }
+  loc.deep.clear();
+  loc.deep_velocity.clear();
+  loc.ghosts.clear();
+  loc.fresh.clear();
+  std::vector<Fresh> fresh;
+  for (const PlaneLists& l : lists) {
+    loc.deep.insert(loc.deep.end(), l.deep.begin(), l.deep.end());
+    loc.deep_velocity.insert(loc.deep_velocity.end(), l.deep_velocity.begin(), l.deep_velocity.end());
+    loc.ghosts.insert(loc.ghosts.end(), l.ghosts.begin(), l.ghosts.end());
+    fresh.insert(fresh.end(), l.fresh.begin(), l.fresh.end());
+    for (const Fresh& f : l.fresh) loc.fresh.push_back(f.index);
+    stats->solid += l.solid;
+    stats->dead += l.dead;
+  }
+  for (int plane = 0; plane < planes; ++plane)
+    for (int j = visit.lo[1]; j < visit.hi[1]; ++j)
+      for (int i = visit.lo[0]; i < visit.hi[0]; ++i) {
+        const std::ptrdiff_t p = shape.Index(i, j, visit.lo[2] + plane);
+        loc.solid[p] = loc.owner[p] >= 0;
       }
   stats->ghosts += static_cast<long>(loc.ghosts.size());
   stats->fresh += static_cast<long>(fresh.size());

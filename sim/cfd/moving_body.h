@@ -21,9 +21,13 @@
 // - dead point (fluid at tⁿ, inside at tⁿ⁺¹): it simply becomes a ghost or solid point whose value
 //   is imposed; its history is never read again.
 // A part moves less than a cell per step (CFL < 1), so no point jumps from deep inside to the fluid.
+// Placement visits only the points in the bounding box of the parts now and of the solid points
+// of the last placement (a point outside both is fluid and stays so), plane by plane in parallel;
+// the lists are joined in plane order, the order of a serial sweep.
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "sim/cfd/flow_state.h"
@@ -78,6 +82,24 @@ class MovingGhostCells : public ImmersedBoundary {
     std::ptrdiff_t nodes[8] = {};
     double weights[8] = {};
   };
+  // Points [lo, hi) along each axis; empty until a point is added.
+  struct PointBox {
+    int lo[3] = {std::numeric_limits<int>::max(), std::numeric_limits<int>::max(), std::numeric_limits<int>::max()};
+    int hi[3] = {std::numeric_limits<int>::min(), std::numeric_limits<int>::min(), std::numeric_limits<int>::min()};
+    bool empty() const { return hi[0] <= lo[0] || hi[1] <= lo[1] || hi[2] <= lo[2]; }
+    void Add(int i, int j, int k);
+    void Add(const PointBox& other);
+    // By POINTS on every side, clipped to [0, n).
+    void Grow(int points, const int n[3]);
+  };
+  // What one plane of points adds to a Location (placement runs plane by plane in parallel).
+  struct PlaneLists {
+    std::vector<std::ptrdiff_t> deep;
+    std::vector<double> deep_velocity;
+    std::vector<Ghost> ghosts;
+    std::vector<Fresh> fresh;
+    long solid = 0, dead = 0;
+  };
   struct Location {
     LocationGrid points;
     std::vector<std::uint8_t> solid;   // 1 inside some part
@@ -86,6 +108,7 @@ class MovingGhostCells : public ImmersedBoundary {
     std::vector<double> deep_velocity;
     std::vector<Ghost> ghosts;
     std::vector<std::ptrdiff_t> fresh;
+    PointBox box;  // of the solid points
   };
   void PlaceLocation(int c, FlowState* state, PlacementStats* stats);
 

@@ -18,17 +18,23 @@ std::vector<SurfaceForces> ComputeMovingSurfaceForces(const Grid& grid, const Fl
   for (std::size_t part = 0; part < surfaces.size(); ++part) {
     const TriangleMesh& m = surfaces[part];
     const RigidMotion& motion = motions[part];
-    SurfaceForces& sum = out[part];
-    // The traction at one sample point XS of area AREA.
-    auto add = [&](const Eigen::Vector3d& xs, const Eigen::Vector3d& n, double area, double h) {
-      const Traction traction = probes.At(xs, n, h, motion.PointVelocity(xs), motion.PointAcceleration(xs).dot(n));
-      const Eigen::Vector3d fp = traction.pressure_Pa * area, f = fp + traction.shear_Pa * area;
-      sum.pressure_force_N += fp;
-      sum.force_N += f;
-      sum.moment_Nm += (xs - moment_center_m).cross(f);
-    };
-    for (const Eigen::Vector3i& t : m.triangles) {
-      const Eigen::Vector3d &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
+    // The triangles in parallel, each summing its own samples; the triangle sums are added in
+    // triangle order, so the loads do not depend on the thread count.
+    const int count = static_cast<int>(m.triangles.size());
+    std::vector<SurfaceForces> per_triangle(count);
+#pragma omp parallel for schedule(dynamic, 16) if (count >= 64)
+    for (int t = 0; t < count; ++t) {
+      SurfaceForces& sum = per_triangle[t];
+      // The traction at one sample point XS of area AREA.
+      auto add = [&](const Eigen::Vector3d& xs, const Eigen::Vector3d& n, double area, double h) {
+        const Traction traction = probes.At(xs, n, h, motion.PointVelocity(xs), motion.PointAcceleration(xs).dot(n));
+        const Eigen::Vector3d fp = traction.pressure_Pa * area, f = fp + traction.shear_Pa * area;
+        sum.pressure_force_N += fp;
+        sum.force_N += f;
+        sum.moment_Nm += (xs - moment_center_m).cross(f);
+      };
+      const Eigen::Vector3d &a = m.vertices[m.triangles[t][0]], &b = m.vertices[m.triangles[t][1]],
+                            &c = m.vertices[m.triangles[t][2]];
       const Eigen::Vector3d cross = (b - a).cross(c - a);
       const double area = 0.5 * cross.norm();
       if (area == 0) continue;
@@ -47,6 +53,11 @@ std::vector<SurfaceForces> ComputeMovingSurfaceForces(const Grid& grid, const Fl
           add(corner + (eu + ev) / 3, n, sub_area, h);
           if (i + j + 1 < parts) add(corner + 2 * (eu + ev) / 3, n, sub_area, h);
         }
+    }
+    for (const SurfaceForces& f : per_triangle) {
+      out[part].pressure_force_N += f.pressure_force_N;
+      out[part].force_N += f.force_N;
+      out[part].moment_Nm += f.moment_Nm;
     }
   }
   return out;

@@ -13,7 +13,8 @@
 // (1/3 and 2/3 of the chord) miss the suction peak near the leading edge (on the translating
 // plate of tests/cfd/plate_test.cpp at 20°, C_L 0.73 with the centroids, 0.81 subdivided, against
 // 1.20 from the control volume: the probes 1.5 and 3 h out still see only part of the pressure
-// jump across a plate two cells thick).
+// jump across a plate two cells thick). The triangles are integrated in parallel (OpenMP) and their
+// sums added in triangle order, so the loads do not depend on the thread count.
 #pragma once
 
 #include <vector>

@@ -86,9 +86,17 @@ PoissonMultigrid::PoissonMultigrid(const Grid& grid, MultigridOptions options) :
         if (level.n[d] > 1) weakest[d] = std::min(weakest[d], level.cm[d][i] + level.cp[d][i]);
       }
     }
+    // A relaxation of lines along all three axes costs about 7.7 point sweeps (one core, 128³):
+    // lines pay only where point smoothing needs far more iterations. On the hover grid
+    // (data/cases/moth_hover_fixed.json at 128³, ratios 40–48) flexible CG with point smoothing
+    // takes 12 iterations of 27 ms, with lines 5 of 88 ms; on the focused box of multigrid_test
+    // at twice its cells (ratios 230–260) points take 60 iterations (past the default cycle limit)
+    // and lines 23.
+    constexpr double kLineAnisotropy = 100;
     for (int d = 0; d < 3; ++d) {
       const double across = weakest[(d + 1) % 3] + weakest[(d + 2) % 3];
-      level.lines[d] = options_.line_smoothing && !level.periodic[d] && level.n[d] > 1 && across > 0 && strongest[d] > 2 * across;
+      level.lines[d] = options_.line_smoothing && !level.periodic[d] && level.n[d] > 1 && across > 0 &&
+                       strongest[d] > kLineAnisotropy * across;
     }
     levels_.push_back(std::move(level));
     bool can[3], any = false, stuck = false;
@@ -291,26 +299,48 @@ void PoissonMultigrid::SmoothLines(const Level<T>& level, BasicArray3<T>& phi, c
   for (int color = 0; color < 2; ++color) {
     FillPeriodicGhosts(level, phi);
     if (d == 0) {
+      // The lines of one colour in plane k are independent: they are eliminated side by side
+      // (i outer, line inner), so the recurrences of different lines overlap instead of each
+      // waiting on its own divisions; per line the arithmetic is that of the Thomas algorithm.
 #pragma omp parallel if (Parallel(level))
       {
-        std::vector<T> cc(nx), ff(nx);
+        const int lines = (ny + 1) / 2;
+        std::vector<T> cc(static_cast<std::size_t>(nx) * lines), ff(static_cast<std::size_t>(nx) * lines);
+        std::vector<T> dyz(lines), cy0(lines), cy1(lines);
+        std::vector<std::ptrdiff_t> rows(lines);
 #pragma omp for schedule(static)
-        for (int k = 0; k < nz; ++k)
-          for (int j = (k + color) & 1; j < ny; j += 2) {
-            const T cy0 = level.cm[1][j], cy1 = level.cp[1][j], cz0 = level.cm[2][k], cz1 = level.cp[2][k];
-            const T dyz = cy0 + cy1 + cz0 + cz1;
-            const std::ptrdiff_t row = phi.index(0, j, k);
-            for (int i = 0; i < nx; ++i) {
-              const std::ptrdiff_t c = row + i;
-              const T f = b[c] - (cy0 * p[c - sy] + cy1 * p[c + sy] + cz0 * p[c - sz] + cz1 * p[c + sz]);
-              const T diag = -(cxm[i] + cxp[i] + dyz);
-              const T den = i == 0 ? diag : diag - cxm[i] * cc[i - 1];
-              cc[i] = cxp[i] / den;
-              ff[i] = (i == 0 ? f : f - cxm[i] * ff[i - 1]) / den;
-            }
-            p[row + nx - 1] = ff[nx - 1];
-            for (int i = nx - 2; i >= 0; --i) p[row + i] = ff[i] - cc[i] * p[row + i + 1];
+        for (int k = 0; k < nz; ++k) {
+          const T cz0 = level.cm[2][k], cz1 = level.cp[2][k];
+          int count = 0;
+          for (int j = (k + color) & 1; j < ny; j += 2, ++count) {
+            cy0[count] = level.cm[1][j];
+            cy1[count] = level.cp[1][j];
+            dyz[count] = cy0[count] + cy1[count] + cz0 + cz1;
+            rows[count] = phi.index(0, j, k);
           }
+          for (int i = 0; i < nx; ++i) {
+            T* cci = &cc[static_cast<std::size_t>(i) * lines];
+            T* ffi = &ff[static_cast<std::size_t>(i) * lines];
+            const T* ccb = i > 0 ? cci - lines : cci;
+            const T* ffb = i > 0 ? ffi - lines : ffi;
+            const T am = cxm[i], ap = cxp[i];
+            for (int l = 0; l < count; ++l) {
+              const std::ptrdiff_t c = rows[l] + i;
+              const T f = b[c] - (cy0[l] * p[c - sy] + cy1[l] * p[c + sy] + cz0 * p[c - sz] + cz1 * p[c + sz]);
+              const T diag = -(am + ap + dyz[l]);
+              const T den = i == 0 ? diag : diag - am * ccb[l];
+              cci[l] = ap / den;
+              ffi[l] = (i == 0 ? f : f - am * ffb[l]) / den;
+            }
+          }
+          const T* ffl = &ff[static_cast<std::size_t>(nx - 1) * lines];
+          for (int l = 0; l < count; ++l) p[rows[l] + nx - 1] = ffl[l];
+          for (int i = nx - 2; i >= 0; --i) {
+            const T* cci = &cc[static_cast<std::size_t>(i) * lines];
+            const T* ffi = &ff[static_cast<std::size_t>(i) * lines];
+            for (int l = 0; l < count; ++l) p[rows[l] + i] = ffi[l] - cci[l] * p[rows[l] + i + 1];
+          }
+        }
       }
       continue;
     }

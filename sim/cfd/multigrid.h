@@ -13,12 +13,14 @@
 // count is even and at least 4; coarsening stops when some axis of more than one cell cannot be
 // halved (grids of m·2^k cells, m ≤ 5, coarsen deepest). A small coarsest level is solved exactly
 // (dense LU); a larger one by Gauss–Seidel sweeps. Where a level's cells are strongly anisotropic
-// (a coupling along axis d more than twice the weakest couplings across it, as in the corners of a
-// focused grid, where a fine band in x crosses the wide far-field cells in y), point smoothing
-// cannot damp the error that is smooth along d and rough across: such levels relax whole lines
-// along every bounded axis that needs it (zebra line Gauss–Seidel, the Thomas algorithm per line;
-// alternating lines, Trottenberg et al. 2001 §5.1), which restores the rate of the cycle. The problem is singular (only Neumann or
-// periodic conditions): the volume-weighted mean of rhs is removed, and of φ after.
+// (a coupling along axis d more than 100 times the weakest couplings across it, as in the corners
+// of a strongly focused grid, where a fine band in x crosses the wide far-field cells in y), point
+// smoothing cannot damp the error that is smooth along d and rough across: such levels relax whole
+// lines along every bounded axis that needs it (zebra line Gauss–Seidel, the Thomas algorithm per
+// line; alternating lines, Trottenberg et al. 2001 §5.1), which restores the rate of the cycle.
+// Below that ratio the flexible-CG loop removes the few slow modes of point smoothing in fewer
+// seconds than lines would (multigrid.cpp has the measurements). The problem is singular (only
+// Neumann or periodic conditions): the volume-weighted mean of rhs is removed, and of φ after.
 //
 // By default the cycles precondition flexible conjugate gradients (poisson_solver.h): on grids
 // stretched across axes (a cell of the fine band in x that is wide in y) the cycle's rate drops

@@ -23,7 +23,8 @@ struct MultigridOptions {
   // Accelerate the V-cycles by flexible conjugate gradients (Notay 2000, SIAM J Sci Comput
   // 22:1444): robust where point smoothing loses speed on stretched, anisotropic cells.
   bool krylov = true;
-  // Zebra line relaxation where cells are strongly anisotropic (multigrid.h); false: points only.
+  // Zebra line relaxation where cells are strongly anisotropic (a coupling ratio above 100,
+  // multigrid.h); false: points only.
   bool line_smoothing = true;
   // A coarsest level of at most this many cells is solved exactly (dense LU, factored once).
   int max_direct_cells = 1024;

@@ -31,22 +31,25 @@ WallProbes::WallProbes(const Grid& grid, const FlowState& state, double density_
       density_kg_m3_(density_kg_m3),
       mu_(density_kg_m3 * nu_m2_s) {}
 
-Eigen::Vector3d WallProbes::Velocity(const Eigen::Vector3d& x) const {
-  Eigen::Vector3d u;
-  for (int c = 0; c < 3; ++c) u[c] = Interpolate(TrilinearStencil(locations_[c], x), state_.vel[c]);
-  return u;
+WallProbes::Sample WallProbes::SampleAt(const Eigen::Vector3d& x) const {
+  int cell[3];
+  FaceCells(locations_, x, cell);  // one search for the four locations
+  Sample s;
+  for (int c = 0; c < 3; ++c) s.velocity[c] = Interpolate(TrilinearStencil(locations_[c], x, cell), state_.vel[c]);
+  s.phi = Interpolate(TrilinearStencil(locations_[3], x, cell), state_.phi);
+  return s;
 }
 
 Traction WallProbes::At(const Eigen::Vector3d& xs, const Eigen::Vector3d& n, double h,
                         const Eigen::Vector3d& wall_velocity_m_s, double wall_normal_acceleration_m_s2) const {
   const double d1 = 1.5 * h, d2 = 3 * h, d3 = 4.5 * h;
   const Eigen::Vector3d x1 = xs + d1 * n, x2 = xs + d2 * n, x3 = xs + d3 * n;
-  const double p1 = density_kg_m3_ * Interpolate(TrilinearStencil(locations_[3], x1), state_.phi);
-  const double p2 = density_kg_m3_ * Interpolate(TrilinearStencil(locations_[3], x2), state_.phi);
+  const Sample s1 = SampleAt(x1), s2 = SampleAt(x2), s3 = SampleAt(x3);
+  const double p1 = density_kg_m3_ * s1.phi, p2 = density_kg_m3_ * s2.phi;
   const double slope = -density_kg_m3_ * wall_normal_acceleration_m_s2;  // ∂p/∂n at the wall
   const double pw = (d2 * d2 * p1 - d1 * d1 * p2 - slope * d1 * d2 * (d2 - d1)) / (d2 * d2 - d1 * d1);
   const Eigen::Vector3d& uw = wall_velocity_m_s;
-  const Eigen::Vector3d dudn = (18 * (Velocity(x1) - uw) - 9 * (Velocity(x2) - uw) + 2 * (Velocity(x3) - uw)) / (9 * h);
+  const Eigen::Vector3d dudn = (18 * (s1.velocity - uw) - 9 * (s2.velocity - uw) + 2 * (s3.velocity - uw)) / (9 * h);
   return {-pw * n, mu_ * (dudn - dudn.dot(n) * n)};
 }
 

@@ -47,7 +47,12 @@ class WallProbes {
               double wall_normal_acceleration_m_s2 = 0) const;
 
  private:
-  Eigen::Vector3d Velocity(const Eigen::Vector3d& x) const;
+  struct Sample {
+    Eigen::Vector3d velocity;
+    double phi;
+  };
+  // u and φ at X, trilinear.
+  Sample SampleAt(const Eigen::Vector3d& x) const;
 
   const FlowState& state_;
   LocationGrid locations_[4];

@@ -2,7 +2,10 @@
 // moth's three moving parts re-placed every step, the flow step, and the surface loads, timed per
 // step after a warm-up and multiplied by the steps of one wingbeat. Arg 64: the case as shipped
 // (64³, its own steps per wingbeat). Arg 128: every axis (and its fine band) at twice the cells,
-// timed for a few steps and scaled to the study's 700 steps per wingbeat.
+// at the study's 700 steps per wingbeat. The warm-up (kWarmUpSteps) takes the flow past its
+// impulsive start, so the timed steps see a developed wake (the Poisson work per step is then
+// that of the run, not of the first steps from rest); counters give the split per step and the
+// Poisson iterations (flexible-CG iterations, one V-cycle each) per step.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -14,6 +17,8 @@ namespace {
 
 using namespace hoverlab;
 using namespace hoverlab::cfd;
+
+constexpr int kWarmUpSteps = 20;
 
 void BM_MothHoverFixedBody(benchmark::State& bench) {
   const int n = static_cast<int>(bench.range(0));
@@ -32,14 +37,15 @@ void BM_MothHoverFixedBody(benchmark::State& bench) {
   const Grid grid = c.MakeGrid();
   MothFlow flow(grid, c.boundaries, c.options, model, *c.moth);
   flow.Start();
-  flow.Step();  // warm-up: AB2 history, first touch
-  double seconds = 0, flow_seconds = 0, poisson_seconds = 0, steps = 0;
+  for (int s = 0; s < kWarmUpSteps; ++s) flow.Step();  // AB2 history, first touch, a developing wake
+  double seconds = 0, flow_seconds = 0, poisson_seconds = 0, poisson_iterations = 0, steps = 0;
   for (auto _ : bench) {
     const auto start = std::chrono::steady_clock::now();
     const MothStepRecord r = flow.Step();
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     flow_seconds += r.flow.seconds_advection_diffusion + r.flow.seconds_poisson + r.flow.seconds_other;
     poisson_seconds += r.flow.seconds_poisson;
+    poisson_iterations += r.flow.poisson_cycles;
     ++steps;
   }
   bench.counters["cells"] = static_cast<double>(grid.cells());
@@ -47,12 +53,13 @@ void BM_MothHoverFixedBody(benchmark::State& bench) {
   bench.counters["ms_per_step"] = 1e3 * seconds / steps;
   bench.counters["flow_ms_per_step"] = 1e3 * flow_seconds / steps;
   bench.counters["poisson_ms_per_step"] = 1e3 * poisson_seconds / steps;
+  bench.counters["poisson_iterations_per_step"] = poisson_iterations / steps;
   bench.counters["bodies_and_loads_ms_per_step"] = 1e3 * (seconds - flow_seconds) / steps;
   bench.counters["s_per_wingbeat"] = seconds / steps * steps_per_wingbeat;
 }
 
 BENCHMARK(BM_MothHoverFixedBody)->Arg(64)->Iterations(20)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MothHoverFixedBody)->Arg(128)->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MothHoverFixedBody)->Arg(128)->Iterations(5)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -1,7 +1,9 @@
 // Ray-parity tagging, closest points and ghost-cell reconstruction of the immersed boundary.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <numbers>
 
 #include "sim/cfd/body_meshes.h"
@@ -49,6 +51,63 @@ TEST(ImmersedBoundaryTest, RayParityTagsTheSphereVolume) {
         if (std::abs(x.norm() - 0.5) < 0.002) continue;  // too close to the surface to judge
         EXPECT_EQ(inside[shape.index(i, j, k)] == 1, x.norm() < 0.5) << i << " " << j << " " << k;
       }
+}
+
+// A body that sticks out of the grid: only the lines through its bounding box are traced, and
+// those inside the grid are tagged as the sphere's radius says (the part outside has no points).
+TEST(ImmersedBoundaryTest, RayParityOfABodyCutByTheGridBoundary) {
+  const Grid g = Box(32);
+  const Eigen::Vector3d centre(0.85, -0.9, 0.1);
+  const TriangleMesh m = Icosphere(centre, 0.4, 4);
+  const LocationGrid points(g, 1);
+  const std::vector<std::uint8_t> inside = TagInside(points, {m});
+  const std::vector<std::ptrdiff_t> listed = InsidePoints(points, m);
+  const Array3 shape(points.n(0), points.n(1), points.n(2));
+  long count = 0;
+  for (int k = 0; k < points.n(2); ++k)
+    for (int j = 0; j < points.n(1); ++j)
+      for (int i = 0; i < points.n(0); ++i) {
+        const double r = (points.Point(i, j, k) - centre).norm();
+        count += inside[shape.index(i, j, k)];
+        if (std::abs(r - 0.4) < 0.003) continue;  // too close to the surface to judge
+        EXPECT_EQ(inside[shape.index(i, j, k)] == 1, r < 0.4) << i << " " << j << " " << k;
+      }
+  EXPECT_GT(count, 100);
+  EXPECT_EQ(static_cast<long>(listed.size()), count);
+  EXPECT_TRUE(std::is_sorted(listed.begin(), listed.end()));
+}
+
+// The stencil from the cells found once (FaceCells) is the stencil of the search per location,
+// for points inside, on faces and centres, and outside a stretched grid, at all four locations.
+TEST(ImmersedBoundaryTest, StencilFromSharedCellsEqualsTheSearchPerLocation) {
+  Grid g;
+  for (int d = 0; d < 3; ++d) {
+    AxisSpec spec{-1, 1, 20 + 3 * d, false, {}};
+    spec.stretching.type = Stretching::Type::kFocused;
+    spec.stretching.fine_min_m = -0.3;
+    spec.stretching.fine_max_m = 0.3;
+    spec.stretching.fine_cells = 10;
+    g.axis[d] = Axis(spec, "axis");
+  }
+  const LocationGrid loc[4] = {LocationGrid(g, 0), LocationGrid(g, 1), LocationGrid(g, 2), LocationGrid(g, 3)};
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.2, 1.2);
+  std::uniform_int_distribution<int> pick(0, 9);
+  for (int trial = 0; trial < 4000; ++trial) {
+    Eigen::Vector3d x(u(rng), u(rng), u(rng));
+    // Some points exactly on a face or a centre.
+    for (int d = 0; d < 3; ++d)
+      if (trial % 4 == 0) x[d] = pick(rng) < 5 ? g.axis[d].face(pick(rng)) : g.axis[d].center(pick(rng));
+    int cell[3];
+    FaceCells(loc, x, cell);
+    for (int c = 0; c < 4; ++c) {
+      const Stencil a = TrilinearStencil(loc[c], x), b = TrilinearStencil(loc[c], x, cell);
+      for (int m = 0; m < 8; ++m) {
+        EXPECT_EQ(a.weight[m], b.weight[m]) << trial << " " << c;
+        for (int d = 0; d < 3; ++d) ASSERT_EQ(a.node[m][d], b.node[m][d]) << trial << " " << c << " " << x.transpose();
+      }
+    }
+  }
 }
 
 TEST(ImmersedBoundaryTest, ClosestPointCoversFaceEdgeAndVertexRegions) {

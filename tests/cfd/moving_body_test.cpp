@@ -3,6 +3,7 @@
 #include "sim/cfd/moving_body.h"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <numbers>
@@ -10,6 +11,8 @@
 
 #include "sim/cfd/body_meshes.h"
 #include "sim/cfd/closest_point.h"
+#include "sim/cfd/moving_surface_forces.h"
+#include "sim/cfd/ray_parity.h"
 #include "sim/cfd/rigid_motion.h"
 #include "sim/cfd/triangle_bvh.h"
 
@@ -147,6 +150,94 @@ TEST(MovingBodyTest, MovingWallGhostSolidAndFreshValuesFollowALinearProfile) {
         ++fresh_checked;
       }
   EXPECT_EQ(fresh_checked, 2 * n * (n + 1));
+}
+
+
+// Placement visits only the boxes of the parts (now and at the last placement): after every
+// placement the solid flags of every location equal ray parity over the whole grid, also where a
+// part has just left (its old points cleared), with two overlapping parts, and the fresh and dead
+// counts are those of the flags before and after.
+TEST(MovingBodyTest, PlacementInThePartsBoxesEqualsTaggingTheWholeGrid) {
+  const int n = 24;
+  const Grid g = Box(n);
+  const TriangleMesh ball = Icosphere(Eigen::Vector3d::Zero(), 0.3, 3);
+  const TriangleMesh brick = BoxMesh(Eigen::Vector3d(-0.1, -0.4, -0.1), Eigen::Vector3d(0.1, 0.4, 0.1));
+  MovingGhostCells ib(g, {ball, brick});
+  FlowState state = MakeFlowState(g);
+  const Eigen::Vector3d centres[] = {{-0.4, 0.1, 0}, {-0.35, 0.12, 0.02}, {0.45, -0.3, 0.2}, {0.5, -0.28, 0.22}};
+  std::vector<std::uint8_t> before[3];
+  for (int step = 0; step < 4; ++step) {
+    RigidMotion a, b;
+    a.origin_m = centres[step];
+    b.origin_m = centres[step] + Eigen::Vector3d(0.2, 0, 0);
+    b.rotation = RotationZ(0.3 * step);
+    const PlacementStats stats = ib.Place({a, b}, step == 0 ? nullptr : &state);
+    long fresh = 0, dead = 0;
+    for (int c = 0; c < 3; ++c) {
+      const std::vector<std::uint8_t> whole = TagInside(LocationGrid(g, c), ib.surfaces_in_lab());
+      ASSERT_EQ(ib.solid(c), whole) << "step " << step << " component " << c;
+      if (step > 0)
+        for (std::size_t p = 0; p < whole.size(); ++p) {
+          fresh += before[c][p] && !whole[p];
+          dead += !before[c][p] && whole[p];
+        }
+      before[c] = whole;
+    }
+    if (step == 0) continue;
+    EXPECT_GT(fresh, 0) << "step " << step;
+    EXPECT_EQ(stats.fresh, fresh) << "step " << step;
+    EXPECT_EQ(stats.dead, dead) << "step " << step;
+  }
+}
+
+// The loads on a moving part are exact where the probe formulas are: for φ = −A·x (p = ρφ) and a
+// part accelerating at A without rotation, the wall's ∂p/∂n = −ρ A·n is the field's, the
+// quadratic through the probes is the line itself, trilinear interpolation and the midpoint rule
+// are exact for a linear field, so the pressure force is ρ V A (divergence theorem, V the
+// polyhedron's volume) to rounding, and with fluid and wall at rest there is no shear. The
+// triangles are summed in parallel: the loads of a rotating part in a swirling field are the
+// same bit for bit on one thread and on two.
+TEST(MovingBodyTest, MovingSurfaceForcesAreExactForALinearPressureAndIndependentOfThreads) {
+  const int n = 24;
+  const Grid g = Box(n);
+  const TriangleMesh ball = Icosphere(Eigen::Vector3d::Zero(), 0.45, 3);
+  FlowState state = MakeFlowState(g);
+  const Eigen::Vector3d A(0.7, -1.1, 2.3);
+  const LocationGrid centres(g, 3);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) state.phi(i, j, k) = -A.dot(centres.Point(i, j, k));
+  RigidMotion motion;
+  motion.origin_m = Eigen::Vector3d(0.02, -0.03, 0.01);
+  motion.acceleration_m_s2 = A;
+  std::vector<TriangleMesh> lab = {ball};
+  for (Eigen::Vector3d& v : lab[0].vertices) v = motion.ToLab(v);
+  const double rho = 1.2, nu = 1e-3;
+  const std::vector<SurfaceForces> f =
+      ComputeMovingSurfaceForces(g, state, lab, {motion}, rho, nu, Eigen::Vector3d::Zero());
+  const Eigen::Vector3d expected = rho * ComputeSolidProperties(ball).volume_m3 * A;
+  EXPECT_LT((f[0].pressure_force_N - expected).norm(), 1e-12 * expected.norm()) << f[0].pressure_force_N.transpose();
+  EXPECT_LT((f[0].force_N - f[0].pressure_force_N).norm(), 1e-15);
+
+  motion.angular_velocity_rad_s = Eigen::Vector3d(0.3, 2.0, -0.5);
+  for (int c = 0; c < 3; ++c) {
+    const LocationGrid points(g, c);
+    for (int k = 0; k < points.n(2); ++k)
+      for (int j = 0; j < points.n(1); ++j)
+        for (int i = 0; i < points.n(0); ++i) {
+          const Eigen::Vector3d x = points.Point(i, j, k);
+          state.vel[c](i, j, k) = std::sin(3 * x[(c + 1) % 3]) * std::cos(2 * x[(c + 2) % 3]);
+        }
+  }
+  std::vector<SurfaceForces> by_threads[2];
+  for (int t = 0; t < 2; ++t) {
+    omp_set_num_threads(t + 1);
+    by_threads[t] = ComputeMovingSurfaceForces(g, state, lab, {motion}, rho, nu, Eigen::Vector3d(0.1, 0, 0));
+  }
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_EQ(by_threads[0][0].force_N, by_threads[1][0].force_N);
+  EXPECT_EQ(by_threads[0][0].moment_Nm, by_threads[1][0].moment_Nm);
+  EXPECT_GT(by_threads[0][0].moment_Nm.norm(), 0);
 }
 
 }  // namespace

@@ -125,7 +125,8 @@ Array3 RandomField(const Grid& g, unsigned seed) {
 // There the flexible-CG loop converges with either smoother (points, or lines where cells are
 // anisotropic): a rough right-hand side of size 1 to 1e-5 within 60 iterations, with a reported
 // residual that is the true one; line smoothing needs less than half the iterations of point
-// smoothing, and fewer than plain V(2,2) cycles (measured 14, 38 and 35).
+// smoothing, and fewer than plain V(2,2) cycles (measured 15, 38 and 35; lines on the two finest
+// levels, whose coupling ratios exceed 100).
 TEST(MultigridTest, FlexibleCgConvergesOnAFocusedAnisotropicGrid) {
   const Grid g = FocusedBox();
   int cg_cycles = 0;
