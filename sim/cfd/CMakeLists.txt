@@ -2,6 +2,7 @@ add_library(hoverlab_cfd
   grid.cpp
   flow_state.cpp
   multigrid.cpp
+  multigrid_krylov.cpp
   poisson_solver.cpp
   boundary.cpp
   momentum.cpp

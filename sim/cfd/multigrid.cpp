@@ -10,9 +10,13 @@
 #include <limits>
 
 #include "core/input_error.h"
+#include "sim/cfd/multigrid_parallel.h"
 
 namespace hoverlab::cfd {
 namespace {
+
+using multigrid::Parallel;
+using multigrid::PlaneSums;
 
 void SetCoefficients(const Axis& axis, std::vector<double>& width, std::vector<double>& cm, std::vector<double>& cp) {
   const int n = axis.n();
@@ -26,36 +30,6 @@ void SetCoefficients(const Axis& axis, std::vector<double>& width, std::vector<d
     cm[i] = lower_open ? 1.0 / (axis.width(i) * axis.gap(i)) : 0.0;
     cp[i] = upper_open ? 1.0 / (axis.width(i) * axis.gap(i + 1)) : 0.0;
   }
-}
-
-// Threads pay off only on levels large enough to amortise a fork and a barrier. A sweep has
-// several barriers, each of which waits a whole time slice when another process holds a core:
-// levels below 64³ cells run on one thread.
-bool Parallel(const auto& level) { return static_cast<long>(level.n[0]) * level.n[1] * level.n[2] >= 8 * kParallelCells; }
-
-// Σ_k fn(k) (N values at once) summed in plane order, independent of the thread count.
-template <int N, typename Fn>
-std::array<double, N> PlaneSums(int nz, bool parallel, Fn fn) {
-  std::vector<std::array<double, N>> plane(nz);
-#pragma omp parallel for schedule(static) if (parallel)
-  for (int k = 0; k < nz; ++k) plane[k] = fn(k);
-  std::array<double, N> total{};
-  for (const auto& p : plane)
-    for (int m = 0; m < N; ++m) total[m] += p[m];
-  return total;
-}
-
-// Zeroes the ghost layers of A (the six faces; the periodic ones are filled before every use).
-void ZeroGhosts(const auto& level, Array3& a) {
-  const int nx = level.n[0], ny = level.n[1], nz = level.n[2];
-  for (int k = -1; k <= nz; ++k)
-    for (int j = -1; j <= ny; ++j) {
-      if (k == -1 || k == nz || j == -1 || j == ny) {
-        for (int i = -1; i <= nx; ++i) a(i, j, k) = 0;
-      } else {
-        a(-1, j, k) = a(nx, j, k) = 0;
-      }
-    }
 }
 
 }  // namespace
@@ -92,11 +66,14 @@ PoissonMultigrid::PoissonMultigrid(const Grid& grid, MultigridOptions options) :
     // takes 12 iterations of 27 ms, with lines 5 of 88 ms; on the focused box of multigrid_test
     // at twice its cells (ratios 230–260) points take 60 iterations (past the default cycle limit)
     // and lines 23.
+    // A level that is anisotropic (a ratio above 2) but smoothed by points damps less per sweep:
+    // one more sweep before and after pays there (hover grid 128³: 9 iterations instead of 12).
     constexpr double kLineAnisotropy = 100;
     for (int d = 0; d < 3; ++d) {
       const double across = weakest[(d + 1) % 3] + weakest[(d + 2) % 3];
-      level.lines[d] = options_.line_smoothing && !level.periodic[d] && level.n[d] > 1 && across > 0 &&
-                       strongest[d] > kLineAnisotropy * across;
+      const bool coupled = !level.periodic[d] && level.n[d] > 1 && across > 0;
+      level.lines[d] = options_.line_smoothing && coupled && strongest[d] > kLineAnisotropy * across;
+      if (coupled && !level.lines[d] && strongest[d] > 2 * across) level.extra_sweeps = 1;
     }
     levels_.push_back(std::move(level));
     bool can[3], any = false, stuck = false;
@@ -183,6 +160,7 @@ PoissonMultigrid::PoissonMultigrid(const Grid& grid, MultigridOptions options) :
     r_ = Array3(grid.n(0), grid.n(1), grid.n(2));
     for (const Level<double>& l : levels_) {
       Level<float>& f = preconditioner_.emplace_back();
+      f.extra_sweeps = l.extra_sweeps;
       for (int d = 0; d < 3; ++d) {
         f.n[d] = l.n[d];
         f.periodic[d] = l.periodic[d];
@@ -617,11 +595,11 @@ void PoissonMultigrid::VCycle(Levels<T>& levels, int l, bool zero_guess) {
   }
   Level<T>& f = levels[l];
   Level<T>& c = levels[l + 1];
-  Smooth(f, f.phi, f.rhs, options_.pre_sweeps, zero_guess);
+  Smooth(f, f.phi, f.rhs, options_.pre_sweeps + f.extra_sweeps, zero_guess);
   RestrictResidual(f, f.phi, f.rhs, c);
   VCycle(levels, l + 1, true);
   ProlongAndAdd(c, f);
-  Smooth(f, f.phi, f.rhs, options_.post_sweeps, false);
+  Smooth(f, f.phi, f.rhs, options_.post_sweeps + f.extra_sweeps, false);
 }
 
 void PoissonMultigrid::Residual(const Array3& rhs, Array3& phi, Array3* residual) const {
@@ -668,144 +646,11 @@ PoissonSummary PoissonMultigrid::SolveByCycles(Array3& rhs, Array3* phi, double 
   return summary;
 }
 
-// Flexible preconditioned conjugate gradients with one V-cycle z = M r per iteration, in the
-// inner product weighted by cell volume (L is symmetric in it). With q = L p:
-//   α = ⟨z, r⟩ / ⟨p, q⟩,  x += α p,  r −= α q,
-//   β = ⟨z_new, r_new − r_old⟩ / ⟨z_old, r_old⟩ = −α ⟨z_new, q⟩ / ⟨z_old, r_old⟩,  p = z_new + β p.
-// The Polak–Ribière β keeps the iteration convergent though the cycle is not exactly symmetric,
-// and though it runs in float (x, r, p, q and the inner products are double).
-PoissonSummary PoissonMultigrid::SolveByKrylov(Array3& rhs, Array3* phi, double tolerance, bool zero_guess) {
-  const Level<double>& f = levels_[0];
-  Level<float>& m0 = preconditioner_[0];
-  const int nx = f.n[0], ny = f.n[1], nz = f.n[2];
-  const bool parallel = Parallel(f);
-  Array3& x = *phi;
-  Array3& r = r_;
-  Array3f& rf = m0.rhs;  // the cycle's right-hand side, r in float
-  Array3f& z = m0.phi;   // and its solution
-  // The cycle's right-hand side: r in float.
-  auto round_residual = [&] {
-#pragma omp parallel for collapse(2) schedule(static) if (parallel)
-    for (int k = 0; k < nz; ++k)
-      for (int j = 0; j < ny; ++j) {
-        const double* rr = &r(0, j, k);
-        float* fr = &rf(0, j, k);
-        for (int i = 0; i < nx; ++i) fr[i] = static_cast<float>(rr[i]);
-      }
-  };
-  // From a zero guess r = rhs, and the first update writes x = α p: x is never read before.
-  bool x_is_zero = zero_guess;
-  auto residual_of_zero = [&] {
-    double m = 0;
-#pragma omp parallel for collapse(2) schedule(static) reduction(max : m) if (parallel)
-    for (int k = 0; k < nz; ++k)
-      for (int j = 0; j < ny; ++j) {
-        const double* br = &rhs(0, j, k);
-        double* rr = &r(0, j, k);
-        float* fr = &rf(0, j, k);
-#pragma omp simd reduction(max : m)
-        for (int i = 0; i < nx; ++i) {
-          rr[i] = br[i];
-          fr[i] = static_cast<float>(br[i]);
-          m = std::max(m, std::abs(br[i]));
-        }
-      }
-    return m;
-  };
-  PoissonSummary summary;
-  summary.initial_residual = summary.residual = zero_guess ? residual_of_zero() : ComputeResidual(f, x, rhs, r);
-  if (!zero_guess) round_residual();
-  summary.cycles = 0;
-  while (summary.residual > tolerance && summary.cycles < options_.max_cycles && std::isfinite(summary.residual)) {
-    // A (re)start: p = z; later iterations build on it. The recursive residual drifts from the
-    // true one by rounding, so the loop ends only on the true residual.
-    double rho_old = 0, alpha = 0;
-    bool first = true;
-    double recursive = summary.residual;
-    while (recursive > 0.5 * tolerance && summary.cycles < options_.max_cycles && std::isfinite(recursive)) {
-      VCycle(preconditioner_, 0, true);
-      const auto [rho, zq] = PlaneSums<2>(nz, parallel, [&](int k) {
-        double a = 0, b = 0;
-        const double* wx = f.width[0].data();
-        for (int j = 0; j < ny; ++j) {
-          const double vyz = f.width[1][j] * f.width[2][k];
-          const float* zr = &z(0, j, k);
-          const double *rr = &r(0, j, k), *qr = &q_(0, j, k);
-#pragma omp simd reduction(+ : a, b)
-          for (int i = 0; i < nx; ++i) {
-            const double vz = wx[i] * vyz * zr[i];
-            a += vz * rr[i];
-            b += vz * qr[i];
-          }
-        }
-        return std::array<double, 2>{a, b};
-      });
-      const double beta = first ? 0.0 : -alpha * zq / rho_old;
-#pragma omp parallel for collapse(2) schedule(static) if (parallel)
-      for (int k = 0; k < nz; ++k)
-        for (int j = 0; j < ny; ++j) {
-          double* pr = &p_(0, j, k);
-          const float* zr = &z(0, j, k);
-          for (int i = 0; i < nx; ++i) pr[i] = zr[i] + beta * pr[i];
-        }
-      // q = L p (a residual with a zero right-hand side, negated) and ⟨p, q⟩.
-      FillPeriodicGhosts(f, p_);
-      const std::ptrdiff_t sy = p_.stride(1), sz = p_.stride(2);
-      const double *cxm = f.cm[0].data(), *cxp = f.cp[0].data(), *wx = f.width[0].data();
-      const auto [pq] = PlaneSums<1>(nz, parallel, [&](int k) {
-        double s = 0;
-        for (int j = 0; j < ny; ++j) {
-          const double cy0 = f.cm[1][j], cy1 = f.cp[1][j], cz0 = f.cm[2][k], cz1 = f.cp[2][k];
-          const double vyz = f.width[1][j] * f.width[2][k];
-          const double* pr = p_.data() + p_.index(0, j, k);
-          double* qr = &q_(0, j, k);
-          for (int i = 0; i < nx; ++i) {
-            const double lp = cxm[i] * (pr[i - 1] - pr[i]) + cxp[i] * (pr[i + 1] - pr[i]) + cy0 * (pr[i - sy] - pr[i]) +
-                              cy1 * (pr[i + sy] - pr[i]) + cz0 * (pr[i - sz] - pr[i]) + cz1 * (pr[i + sz] - pr[i]);
-            qr[i] = lp;
-            s += wx[i] * vyz * pr[i] * lp;
-          }
-        }
-        return std::array<double, 1>{s};
-      });
-      if (!(pq < 0) || !(rho < 0)) {  // L is negative semidefinite: a breakdown (or NaN)
-        recursive = std::numeric_limits<double>::quiet_NaN();
-        break;
-      }
-      alpha = rho / pq;
-      rho_old = rho;
-      first = false;
-      double m = 0;
-#pragma omp parallel for collapse(2) schedule(static) reduction(max : m) if (parallel)
-      for (int k = 0; k < nz; ++k)
-        for (int j = 0; j < ny; ++j) {
-          double *xr = &x(0, j, k), *rr = &r(0, j, k);
-          const double *pr = &p_(0, j, k), *qr = &q_(0, j, k);
-          float* fr = &rf(0, j, k);
-#pragma omp simd reduction(max : m)
-          for (int i = 0; i < nx; ++i) {
-            xr[i] = x_is_zero ? alpha * pr[i] : xr[i] + alpha * pr[i];
-            rr[i] -= alpha * qr[i];
-            fr[i] = static_cast<float>(rr[i]);
-            m = std::max(m, std::abs(rr[i]));
-          }
-        }
-      if (x_is_zero) ZeroGhosts(f, x);  // the walls' ghosts enter L with zero weight: keep them finite
-      x_is_zero = false;
-      recursive = m;
-      ++summary.cycles;
-    }
-    if (x_is_zero) {  // a breakdown before the first update
-      x.Fill(0);
-      x_is_zero = false;
-    }
-    summary.residual = ComputeResidual(f, x, rhs, r);
-    if (!std::isfinite(recursive)) break;
-    if (summary.residual > tolerance && summary.cycles < options_.max_cycles) round_residual();  // a restart follows
-  }
-  if (x_is_zero) x.Fill(0);  // no iteration was needed
-  summary.converged = summary.residual <= tolerance;
-  return summary;
-}
+// Explicit instantiations of the members multigrid_krylov.cpp calls.
+template void PoissonMultigrid::VCycle<float>(Levels<float>& levels, int l, bool zero_guess);
+template double PoissonMultigrid::ComputeResidual<double>(const Level<double>& level, BasicArray3<double>& phi,
+                                                          const BasicArray3<double>& rhs, BasicArray3<double>& res);
+template void PoissonMultigrid::FillPeriodicGhosts<double>(const Level<double>& level, BasicArray3<double>& a,
+                                                           bool single_cell_axes);
 
 }  // namespace hoverlab::cfd

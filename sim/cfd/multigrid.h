@@ -72,6 +72,7 @@ class PoissonMultigrid : public PoissonSolver {
     bool coarsened[3] = {false, false, false};  // relative to the finer level
     // Relax whole lines along these axes (zebra line Gauss–Seidel) where cells are anisotropic.
     bool lines[3] = {false, false, false};
+    int extra_sweeps = 0;  // added to the pre- and post-sweeps: anisotropic cells smoothed by points
     std::vector<T> width[3], cm[3], cp[3];  // coefficients to the lower and upper neighbour
     // Prolongation from the next coarser level into this one: fine cell i takes
     // w0·e(c0) + (1 − w0)·e(c1) along each axis.

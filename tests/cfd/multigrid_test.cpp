@@ -124,9 +124,10 @@ Array3 RandomField(const Grid& g, unsigned seed) {
 
 // There the flexible-CG loop converges with either smoother (points, or lines where cells are
 // anisotropic): a rough right-hand side of size 1 to 1e-5 within 60 iterations, with a reported
-// residual that is the true one; line smoothing needs less than half the iterations of point
-// smoothing, and fewer than plain V(2,2) cycles (measured 15, 38 and 35; lines on the two finest
-// levels, whose coupling ratios exceed 100).
+// residual that is the true one; line smoothing needs less than two thirds of the iterations of
+// point smoothing (which takes a third sweep on these anisotropic levels), and fewer than plain
+// V(2,2) cycles (measured 15, 29 and 35; lines on the two finest levels, whose coupling ratios
+// exceed 100).
 TEST(MultigridTest, FlexibleCgConvergesOnAFocusedAnisotropicGrid) {
   const Grid g = FocusedBox();
   int cg_cycles = 0;
@@ -149,7 +150,7 @@ TEST(MultigridTest, FlexibleCgConvergesOnAFocusedAnisotropicGrid) {
     EXPECT_LE(m, 1e-5);
     EXPECT_NEAR(m, s.residual, 1e-12);
     if (lines) {
-      EXPECT_LT(2 * s.cycles, cg_cycles);
+      EXPECT_LT(3 * s.cycles, 2 * cg_cycles);
       cg_cycles = s.cycles;
     } else {
       cg_cycles = s.cycles;
