@@ -3,9 +3,9 @@
 // step after a warm-up and multiplied by the steps of one wingbeat. Arg 64: the case as shipped
 // (64³, its own steps per wingbeat). Arg 128: every axis (and its fine band) at twice the cells,
 // at the study's 700 steps per wingbeat. The warm-up (kWarmUpSteps) takes the flow past its
-// impulsive start, so the timed steps see a developed wake (the Poisson work per step is then
-// that of the run, not of the first steps from rest); counters give the split per step and the
-// Poisson iterations (flexible-CG iterations, one V-cycle each) per step.
+// first steps from rest, whose Poisson solves are not those of the run (128³: 9 iterations per
+// step over the first 16 steps, 6–7 from step 17 to 40); counters give the split per step and
+// the Poisson iterations (flexible-CG iterations, one V-cycle each) per step.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
