@@ -11,6 +11,7 @@
 #include "core/atomic_output.h"
 #include "core/csv_writer.h"
 #include "core/constants.h"
+#include "core/input_error.h"
 #include "sim/cfd/moth_flow.h"
 #include "sim/cfd/vtk_output.h"
 
@@ -20,6 +21,16 @@ std::string FieldsFileName(long step) {
   char name[32];
   std::snprintf(name, sizeof name, "fields_%06ld.vtk", step);
   return name;
+}
+
+long StepsPerWingbeat(const cfd::CfdCase& c, double period_s, const std::string& case_path, const std::string& whose) {
+  const double per_beat = period_s / c.options.dt_s;
+  const long steps = std::lround(per_beat);
+  if (steps < 1 || std::abs(per_beat - static_cast<double>(steps)) > 1e-6) {
+    throw InputError::In(case_path, "time.dt_s: the wingbeat of " + whose + " (" + std::to_string(period_s) +
+                                        " s) is not a whole number of steps; cycle means need one");
+  }
+  return steps;
 }
 
 int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, const MothCfdRunOptions& options) {
@@ -38,7 +49,7 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
       "cfd %s: %d x %d x %d cells (%ld), dt %.4g s (%.1f steps per wingbeat), steps 0..%ld, moth %s (%s), "
       "wings %.2f cells thick\n",
       c.name.c_str(), grid.n(0), grid.n(1), grid.n(2), grid.cells(), dt, steps_per_wingbeat, steps, model.name.c_str(),
-      c.moth->motion == cfd::MothCfdSetup::Motion::kFixed ? "body held fixed" : "free", c.moth->wing_thickness_cells);
+      cfd::MothMotionName(c.moth->motion), c.moth->wing_thickness_cells);
 
   AtomicOutputGroup outputs;
   std::ostream& csv = outputs.Open((dir / "forces.csv").string());

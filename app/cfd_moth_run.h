@@ -11,6 +11,11 @@ namespace hoverlab::app {
 // The exit status of a CFD run that went non-finite (a numerical outcome, not bad input).
 inline constexpr int kCfdDivergedStatus = 3;
 
+// The steps of one wingbeat of PERIOD_S at case C's time step. Cycle means need whole wingbeats:
+// throws InputError naming CASE_PATH and time.dt_s when the wingbeat is not a whole number of
+// steps (WHOSE says whose wingbeat, in the message: "the scenario's moth").
+long StepsPerWingbeat(const cfd::CfdCase& c, double period_s, const std::string& case_path, const std::string& whose);
+
 // The VTK file of the fields at STEP: fields_NNNNNN.vtk.
 std::string FieldsFileName(long step);
 

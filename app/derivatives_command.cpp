@@ -1,33 +1,126 @@
-// hoverlab derivatives: the study's central-difference stability derivatives.
+// hoverlab derivatives: the study's central-difference stability derivatives, with the quasi-steady
+// blade elements (sim/flight/derivatives.h) or the CFD (sim/cfd/cfd_derivatives.h) as the
+// aerodynamics; the same D.json either way.
 #include <cstdio>
+#include <filesystem>
 
+#include "app/cfd_moth_run.h"
 #include "app/commands.h"
 #include "core/atomic_output.h"
 #include "core/input_error.h"
+#include "sim/cfd/cfd_derivatives.h"
 #include "sim/flight/derivatives.h"
 
 namespace hoverlab::app {
 namespace {
 
+namespace fs = std::filesystem;
+
 struct DerivativesArgs {
-  std::string aero = "quasi-steady", model_path, out_path;
+  std::string aero = "quasi-steady", model_path, out_path, case_path;
   DerivativeOptions options;
+  int wingbeats = 2;
+  const CLI::Option* case_option = nullptr;
+  const CLI::Option* wingbeats_option = nullptr;
 };
 
-int RunDerivatives(const DerivativesArgs& args) {
-  if (args.aero == "cfd") {
-    throw InputError("--aero cfd: the coupled CFD is not part of this build yet; use --aero quasi-steady");
-  }
-  if (args.aero != "quasi-steady") throw InputError("--aero: expected quasi-steady or cfd, found '" + args.aero + "'");
-  const MothModel model = LoadMothModel(args.model_path);
-  const AeroDerivatives d = QuasiSteadyDerivatives(model, args.options);
-  std::printf("%s, quasi-steady, about the hinge in the stroke-plane frame\n", args.model_path.c_str());
+// The shipped fixed-body hover case of the data folder the moth model comes from:
+// data/moth/MODEL.json → data/cases/moth_hover_fixed.json (64³, 400 steps per wingbeat).
+std::string DefaultDerivativesCase(const std::string& model_path) {
+  return (fs::path(model_path).parent_path().parent_path() / "cases" / "moth_hover_fixed.json")
+      .lexically_normal()
+      .string();
+}
+
+void PrintDerivatives(const AeroDerivatives& d, const std::string& model_path) {
+  std::printf("%s, %s, about the hinge in the stroke-plane frame\n", model_path.c_str(), d.aero.c_str());
   std::printf("  trim  F_s = (%.4e, %.4e) N   M = %.4e N m\n", d.trim_force_N.x(), d.trim_force_N.y(), d.trim_moment_Nm);
   std::printf("  X_u %.4e  X_w %.4e  X_q %.4e\n", d.D_F(0, 0), d.D_F(0, 1), d.D_F(0, 2));
   std::printf("  Z_u %.4e  Z_w %.4e  Z_q %.4e\n", d.D_F(1, 0), d.D_F(1, 1), d.D_F(1, 2));
   std::printf("  M_u %.4e  M_w %.4e  M_q %.4e\n", d.D_M(0, 0), d.D_M(0, 1), d.D_M(0, 2));
   std::printf("  (N/(m/s), N/(rad/s), N m/(m/s), N m/(rad/s); deltas %.3g m/s, %.3g m/s, %.3g rad/s)\n", d.delta_u_m_s,
               d.delta_w_m_s, d.delta_q_rad_s);
+}
+
+// The CFD case of the derivatives, checked before any run: it gives the grid, fluid, time step,
+// boundaries, initial field and the moth's hinge, wing thickness and mesh; the moth model is
+// --model (the case's own model is replaced, and said so) and its motion the prescribed ones.
+cfd::CfdCase LoadDerivativesCase(const DerivativesArgs& args, const MothModel& model) {
+  const std::string& path = args.case_path;
+  if (!fs::exists(path)) {
+    throw InputError::In(path, args.case_option->count() == 0
+                                   ? "no such file: the default case of --aero cfd (cases/moth_hover_fixed.json "
+                                     "beside the folder of the moth model); give --case FILE"
+                                   : "--case: no such file");
+  }
+  cfd::CfdCase c = cfd::LoadCfdCase(path);
+  if (!c.moth) {
+    throw InputError::In(path, "--case: the case has no \"moth\" section; the CFD derivatives fly the moth in a moth "
+                               "case (such as data/cases/moth_hover_fixed.json)");
+  }
+  if (c.moth->initial_tilt_deg != 0) {
+    throw InputError::In(path, "moth.initial_tilt_deg: the derivatives are taken about the hover posture; expected 0");
+  }
+  StepsPerWingbeat(c, model.period_s, path, "the moth model " + args.model_path);
+  const std::string case_model = fs::absolute(c.moth->model_path).lexically_normal().string();
+  if (case_model != fs::absolute(args.model_path).lexically_normal().string())
+    std::printf("the case's moth model %s is replaced by --model %s\n", c.moth->model_path.c_str(),
+                args.model_path.c_str());
+  if (c.moth->motion != cfd::MothCfdSetup::Motion::kFixed)
+    std::printf("the case's moth motion (%s) is replaced by the prescribed motions of the derivatives\n",
+                cfd::MothMotionName(c.moth->motion));
+  c.moth->model_path = args.model_path;
+  return c;
+}
+
+int RunCfdDerivatives(const DerivativesArgs& args, const MothModel& model) {
+  cfd::CfdDerivativeOptions options;
+  static_cast<DerivativeSteps&>(options) = args.options;
+  options.wingbeats = args.wingbeats;
+  options.Check();
+  const cfd::CfdCase c = LoadDerivativesCase(args, model);
+  const cfd::Grid grid = c.MakeGrid();
+  std::printf("cfd derivatives of %s on %s: %d x %d x %d cells, dt %.4g s, %d wingbeats a run (the mean over the "
+              "last), 7 runs\n",
+              args.model_path.c_str(), args.case_path.c_str(), grid.n(0), grid.n(1), grid.n(2), c.options.dt_s,
+              options.wingbeats);
+  static const char* kRunNames[7] = {"trim", "+du", "-du", "+dw", "-dw", "+dq", "-dq"};
+  auto progress = [](int run, int runs, const cfd::CfdCycleMean& r) {
+    std::printf("run %d/%d %-4s u %+.3g w %+.3g m/s q %+.3g rad/s: wings F_s (%.5e, %.5e) N M %.5e N m; body F_s "
+                "(%.4e, %.4e) N M %.4e N m; %ld steps, %.1f s%s\n",
+                run + 1, runs, kRunNames[run], r.motion.u_m_s, r.motion.w_m_s, r.motion.q_rad_s, r.wings.x(),
+                r.wings.y(), r.wings.z(), r.body.x(), r.body.y(), r.body.z(), r.steps, r.wall_s,
+                r.finite ? "" : " (the flow went non-finite)");
+  };
+  const cfd::CfdDerivativesSummary summary = cfd::CfdDerivatives(c, model, options, progress);
+  if (!summary.completed) {
+    std::printf("diverged: the CFD went non-finite; no derivatives, %s not written\n", args.out_path.c_str());
+    return kCfdDivergedStatus;
+  }
+  double wall_s = 0;
+  for (const cfd::CfdCycleMean& r : summary.runs) wall_s += r.wall_s;
+  PrintDerivatives(summary.derivatives, args.model_path);
+  std::printf("  (wings only, as the quasi-steady derivatives; 7 runs in %.1f s)\n", wall_s);
+  WriteFileAtomically(args.out_path, AeroDerivativesToJson(summary.derivatives));
+  std::printf("wrote %s\n", args.out_path.c_str());
+  return 0;
+}
+
+int RunDerivatives(DerivativesArgs args) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // the CFD's progress lines appear as they happen
+  if (args.aero != "quasi-steady" && args.aero != "cfd")
+    throw InputError("--aero: expected quasi-steady or cfd, found '" + args.aero + "'");
+  if (args.aero == "quasi-steady" && (args.case_option->count() > 0 || args.wingbeats_option->count() > 0))
+    throw InputError(std::string(args.case_option->count() > 0 ? "--case" : "--wingbeats") +
+                     ": only --aero cfd runs a CFD case");
+  args.options.Check();
+  const MothModel model = LoadMothModel(args.model_path);
+  if (args.aero == "cfd") {
+    if (args.case_path.empty()) args.case_path = DefaultDerivativesCase(args.model_path);
+    return RunCfdDerivatives(args, model);
+  }
+  const AeroDerivatives d = QuasiSteadyDerivatives(model, args.options);
+  PrintDerivatives(d, args.model_path);
   WriteFileAtomically(args.out_path, AeroDerivativesToJson(d));
   std::printf("wrote %s\n", args.out_path.c_str());
   return 0;
@@ -37,12 +130,19 @@ int RunDerivatives(const DerivativesArgs& args) {
 
 Runner AddDerivativesCommand(CLI::App& app) {
   auto args = std::make_shared<DerivativesArgs>();
-  app.add_option("--aero", args->aero, "aerodynamic model: quasi-steady (cfd comes with the CFD)")->capture_default_str();
-  app.add_option("--model", args->model_path, "moth model, trimmed (hoverlab trim)")->required();
+  app.add_option("--aero", args->aero, "aerodynamic model: quasi-steady or cfd")->capture_default_str();
+  app.add_option("--model", args->model_path, "moth model, trimmed (hoverlab trim); with cfd it replaces the case's")
+      ->required();
   app.add_option("--out", args->out_path, "derivatives file to write (D.json)")->required();
   app.add_option("--delta-u", args->options.delta_u_m_s, "velocity step du, m/s")->capture_default_str();
   app.add_option("--delta-w", args->options.delta_w_m_s, "velocity step dw, m/s")->capture_default_str();
   app.add_option("--delta-q", args->options.delta_q_rad_s, "pitch-rate step dq, rad/s")->capture_default_str();
+  args->case_option = app.add_option("--case", args->case_path,
+                                     "cfd: moth case giving grid, fluid, time step and boundaries (default: "
+                                     "cases/moth_hover_fixed.json beside the model's folder)");
+  args->wingbeats_option =
+      app.add_option("--wingbeats", args->wingbeats, "cfd: wingbeats a run; the cycle mean is over the last")
+          ->capture_default_str();
   return [args] { return RunDerivatives(*args); };
 }
 

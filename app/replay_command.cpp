@@ -91,13 +91,7 @@ ReplayCfd LoadReplayCfd(const ReplayArgs& args, const std::string& scenario_path
                                       "moth in a moth case (such as data/cases/moth_free_case1.json)");
   }
   r.period_s = LoadMothModel(start.model_path).period_s;
-  const double per_beat = r.period_s / r.base.options.dt_s;
-  r.steps_per_wingbeat = std::lround(per_beat);
-  // Cycle means (the lift against the weight) need whole wingbeats of steps.
-  if (r.steps_per_wingbeat < 1 || std::abs(per_beat - static_cast<double>(r.steps_per_wingbeat)) > 1e-6) {
-    throw InputError::In(r.case_path, "time.dt_s: the wingbeat of the scenario's moth (" + std::to_string(r.period_s) +
-                                          " s) is not a whole number of steps; the replay's CFD needs one");
-  }
+  r.steps_per_wingbeat = StepsPerWingbeat(r.base, r.period_s, r.case_path, "the scenario's moth");
   return r;
 }
 

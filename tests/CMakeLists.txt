@@ -100,6 +100,7 @@ endforeach()
 # The command line, run as a user runs it: exit codes, messages, outputs (and no partial outputs).
 hoverlab_test_binary(app_test LABEL unit SOURCES app/cli_test.cpp app/kinematics_cli_test.cpp app/cfd_cli_test.cpp app/model_cli_test.cpp
                      app/flight_cli_test.cpp app/track_cli_test.cpp app/sweep_mpi_test.cpp app/fit_cli_test.cpp
+                     app/derivatives_cli_test.cpp
                      LIBS hoverlab_calib hoverlab_flight)
 target_compile_definitions(app_test PRIVATE HOVERLAB_EXE="$<TARGET_FILE:hoverlab>"
                                             HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
@@ -111,6 +112,13 @@ hoverlab_test_binary(replay_test LABEL validation SOURCES app/replay_cli_test.cp
 target_compile_definitions(replay_test PRIVATE HOVERLAB_EXE="$<TARGET_FILE:hoverlab>"
                                                HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 add_dependencies(replay_test hoverlab)
+
+# hoverlab derivatives --aero cfd end to end on the 24³ tiny moth (seven CFD runs; validation).
+hoverlab_test_binary(cfd_derivatives_cli_test LABEL validation PROCESSORS 2 SOURCES app/cfd_derivatives_cli_test.cpp
+                     LIBS hoverlab_flight)
+target_compile_definitions(cfd_derivatives_cli_test PRIVATE HOVERLAB_EXE="$<TARGET_FILE:hoverlab>"
+                                                             HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+add_dependencies(cfd_derivatives_cli_test hoverlab)
 
 # A generator for the shipped example (data/examples/calibration), kept so it can be remade.
 add_executable(make_calibration_example tools/make_calibration_example.cpp)
@@ -125,6 +133,7 @@ endif()
 # validations (oscillating sphere, fixed-body hover; minutes).
 hoverlab_test_binary(cfd_moving_test LABEL unit
   SOURCES cfd/moving_body_test.cpp cfd/rigid_body_coupling_test.cpp cfd/moth_case_test.cpp
+          cfd/cfd_derivatives_test.cpp
   LIBS hoverlab_cfd)
 target_compile_definitions(cfd_moving_test PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 # Oscillating and coupled spheres: 10-15 minutes each on the 2-core machine, so `slow` (by hand).

@@ -25,6 +25,7 @@ add_library(hoverlab_cfd
   rigid_body_coupling.cpp
   moth_case.cpp
   moth_flow.cpp
+  cfd_derivatives.cpp
   momentum_balance.cpp)
 find_package(OpenMP REQUIRED)
 target_link_libraries(hoverlab_cfd PUBLIC hoverlab_model hoverlab_flight OpenMP::OpenMP_CXX)

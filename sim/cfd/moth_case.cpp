@@ -4,6 +4,15 @@
 
 namespace hoverlab::cfd {
 
+const char* MothMotionName(MothCfdSetup::Motion motion) {
+  switch (motion) {
+    case MothCfdSetup::Motion::kFixed: return "fixed";
+    case MothCfdSetup::Motion::kFree: return "free";
+    case MothCfdSetup::Motion::kPrescribed: return "prescribed";
+  }
+  return "";
+}
+
 MothCfdSetup ParseMothSetup(const JsonObject& o, const std::filesystem::path& folder) {
   MothCfdSetup s;
   s.model_path = (folder / o.String("model")).lexically_normal().string();
@@ -13,10 +22,18 @@ MothCfdSetup ParseMothSetup(const JsonObject& o, const std::filesystem::path& fo
     s.motion = MothCfdSetup::Motion::kFixed;
   else if (motion == "free")
     s.motion = MothCfdSetup::Motion::kFree;
+  else if (motion == "prescribed")
+    s.motion = MothCfdSetup::Motion::kPrescribed;
   else
-    o.Fail("motion", "expected fixed or free, found \"" + motion + "\"");
+    o.Fail("motion", "expected fixed, free or prescribed, found \"" + motion + "\"");
+  if (s.motion == MothCfdSetup::Motion::kPrescribed) {
+    if (o.Has("velocity_m_s")) s.velocity_m_s = o.Vector2("velocity_m_s");
+    s.pitch_rate_rad_s = o.Number("pitch_rate_rad_s", 0.0);
+  } else if (o.Has("velocity_m_s") || o.Has("pitch_rate_rad_s")) {
+    o.Fail(o.Has("velocity_m_s") ? "velocity_m_s" : "pitch_rate_rad_s", "only a prescribed motion has one");
+  }
   if (o.Has("controller")) {
-    if (s.motion == MothCfdSetup::Motion::kFixed) o.Fail("controller", "a body held fixed has no controller");
+    if (s.motion != MothCfdSetup::Motion::kFree) o.Fail("controller", "only a free moth has a controller");
     s.controller = ReadControllerSettings(o.Object("controller"));
   } else if (s.motion == MothCfdSetup::Motion::kFree) {
     o.Fail("controller", "a free moth needs a controller (open_loop, idealised or neurosensory)");
@@ -44,7 +61,11 @@ nlohmann::json MothSetupToJson(const MothCfdSetup& s) {
   nlohmann::json j;
   j["model"] = std::filesystem::absolute(s.model_path).lexically_normal().string();
   j["hinge_m"] = {s.hinge_m.x(), s.hinge_m.y(), s.hinge_m.z()};
-  j["motion"] = s.motion == MothCfdSetup::Motion::kFixed ? "fixed" : "free";
+  j["motion"] = MothMotionName(s.motion);
+  if (s.motion == MothCfdSetup::Motion::kPrescribed) {
+    j["velocity_m_s"] = {s.velocity_m_s.x(), s.velocity_m_s.y()};
+    j["pitch_rate_rad_s"] = s.pitch_rate_rad_s;
+  }
   if (s.motion == MothCfdSetup::Motion::kFree) {
     nlohmann::json c;
     c["type"] = ControllerTypeName(s.controller.type);

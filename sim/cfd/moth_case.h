@@ -2,7 +2,11 @@
 // immersed bodies, with its body held fixed or free in the longitudinal plane under a controller.
 //   "moth": { "model": "../moth/manduca_trimmed.json",     the moth model, relative to the case
 //             "hinge_m": [0, 0, 0],                          initial hinge position, lab
-//             "motion": "fixed" | "free",                    body held, or 3DoF (x, z, pitch) coupled
+//             "motion": "fixed" | "free" | "prescribed",     body held, 3DoF (x, z, pitch) coupled,
+//                                                            or a steady motion (below)
+//             "velocity_m_s": [vx, vz], "pitch_rate_rad_s": q,   prescribed only: the hinge moves at
+//                                                            this lab velocity, body and stroke plane
+//                                                            pitch together at q about the hinge
 //             "controller": { "type": "open_loop" | "idealised" | "neurosensory",
 //                             "G_C_star", "G_V_star", "t_C_star", "t_V_star" },   free only
 //             "initial_tilt_deg": 0,                         pitch-up of body and wings at t = 0
@@ -24,11 +28,15 @@
 namespace hoverlab::cfd {
 
 struct MothCfdSetup {
-  enum class Motion { kFixed, kFree };
+  enum class Motion { kFixed, kFree, kPrescribed };
   std::string model_path;  // resolved against the case file's folder
   Eigen::Vector3d hinge_m = Eigen::Vector3d::Zero();
   Motion motion = Motion::kFixed;
   ControllerSettings controller;  // free motion only
+  // Prescribed motion (the CFD derivatives, cfd_derivatives.h): from the hover posture (plus the
+  // initial tilt) at t = 0, hinge velocity (x, z) in the lab and pitch rate, both constant.
+  Eigen::Vector2d velocity_m_s = Eigen::Vector2d::Zero();
+  double pitch_rate_rad_s = 0;
   double initial_tilt_deg = 0;
   double wing_thickness_cells = 2;
   MothMeshOptions mesh;  // wing_thickness_m is set from the grid (WingThickness)
@@ -37,6 +45,7 @@ struct MothCfdSetup {
   double WingThickness(const Grid& grid) const { return wing_thickness_cells * grid.min_width(); }
 };
 
+const char* MothMotionName(MothCfdSetup::Motion motion);  // as in the case file
 // Throws InputError naming the key (paths relative to FOLDER).
 MothCfdSetup ParseMothSetup(const JsonObject& moth, const std::filesystem::path& folder);
 nlohmann::json MothSetupToJson(const MothCfdSetup& setup);

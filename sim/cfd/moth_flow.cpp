@@ -28,10 +28,23 @@ MothFlow::MothFlow(const Grid& grid, const Boundaries& bc, const CfdOptions& opt
                                             tilt, Eigen::Vector2d(setup.hinge_m.x(), setup.hinge_m.z()), options.dt_s);
     placement_ = PlacementOf(flight_->state(), flight_->Evaluate(loads_).derivative);
   } else {
-    placement_.hinge_m = setup.hinge_m;
-    placement_.body_pitch_rad = model.body_pitch_rad + tilt;
-    placement_.stroke_plane_rad = model.stroke_plane_rad + tilt;
+    placement_ = PrescribedPlacement(model, setup, 0);
   }
+}
+
+MothPlacement PrescribedPlacement(const MothModel& model, const MothCfdSetup& setup, double t) {
+  const bool moving = setup.motion == MothCfdSetup::Motion::kPrescribed;
+  const Eigen::Vector2d v = moving ? setup.velocity_m_s : Eigen::Vector2d::Zero();
+  const double q = moving ? setup.pitch_rate_rad_s : 0.0;
+  const double tilt = setup.initial_tilt_deg * std::numbers::pi / 180;
+  MothPlacement p;
+  p.hinge_m = setup.hinge_m + Eigen::Vector3d(v.x(), 0, v.y()) * t;
+  p.hinge_velocity_m_s = v;
+  p.body_pitch_rad = model.body_pitch_rad + tilt + q * t;
+  p.body_pitch_rate_rad_s = q;
+  p.stroke_plane_rad = model.stroke_plane_rad + tilt + q * t;
+  p.stroke_plane_rate_rad_s = q;
+  return p;
 }
 
 MothPlacement MothFlow::PlacementOf(const FlightState<double>& y, const FlightState<double>& dy) const {
@@ -64,6 +77,8 @@ MothStepRecord MothFlow::Step() {
     const FlightDynamics<double> dynamics = flight_->Evaluate(loads_);
     placement_ = PlacementOf(flight_->state(), dynamics.derivative);
     control_torque = flight_->ControlTorque(dynamics, loads_);
+  } else {
+    placement_ = PrescribedPlacement(model_, setup_, t_next);
   }
   const PlacementStats placement = bodies_->Place(MothPartMotions(model_, placement_, t_next), &solver_.state());
   const StepStats flow = solver_.Step();

@@ -7,7 +7,8 @@
 //   3. the flow takes its step with the parts' velocities on the ghost points;
 //   4. the loads of tⁿ⁺¹ are integrated over the parts' surfaces (moving_surface_forces.h), with
 //      moments about the hinge.
-// A fixed moth holds body and stroke plane at the hover posture (plus the initial tilt).
+// A fixed moth holds body and stroke plane at the hover posture (plus the initial tilt); a
+// prescribed one moves steadily from there (PrescribedPlacement).
 #pragma once
 
 #include <memory>
@@ -26,6 +27,11 @@ namespace hoverlab::cfd {
 // side (a fresh point would need a pressure as well as a velocity); with it the fixed-body hover
 // case diverged within 40 steps (measured), and the oscillating sphere's force was noisier.
 CfdOptions ForMovingBodies(CfdOptions options);
+
+// The placement of a moth that is not free at time T_S: hinge at hinge_m + v t, body and stroke
+// plane at their hover angles (plus the initial tilt) + q t, rates v and q, no accelerations
+// (v = 0, q = 0 for a fixed moth).
+MothPlacement PrescribedPlacement(const MothModel& model, const MothCfdSetup& setup, double time_s);
 
 struct MothStepRecord {
   StepStats flow;

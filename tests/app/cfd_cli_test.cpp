@@ -15,6 +15,7 @@
 
 #include "core/csv.h"
 #include "tests/app/run_hoverlab.h"
+#include "tests/app/tiny_moth_case.h"
 #include "tests/support/temp_dir.h"
 
 namespace hoverlab {
@@ -133,15 +134,7 @@ TEST(CfdCliTest, BadInputExitsWith2NamingTheKey) {
   EXPECT_NE(run2.output.find("time.dt_s"), std::string::npos) << run2.output;
 }
 
-// The tiny free moth of tests/data (24³ cells, 80 steps per wingbeat): its text, with the model's
-// path made absolute so that the case can be rewritten into a temporary folder.
-std::string TinyMothCase() {
-  std::string text = testing::ReadText(HOVERLAB_DATA_DIR "/../tests/data/moth_tiny_case.json");
-  const std::string relative = "\"../../data/moth/manduca_trimmed.json\"";
-  const std::size_t at = text.find(relative);
-  if (at != std::string::npos) text.replace(at, relative.size(), "\"" HOVERLAB_DATA_DIR "/moth/manduca_trimmed.json\"");
-  return text;
-}
+using testing::TinyMothCase;
 
 TEST(CfdCliTest, AFreeMothWritesAForceRowPerStepAndItsCycleMeans) {
   TempDir dir;

@@ -51,9 +51,6 @@ TEST(ModelCliTest, BadModelsAndRequestsExitWith2AndWriteNothing) {
   EXPECT_EQ(trim.status, 2);
   EXPECT_NE(trim.output.find("bad.json: wing.mass_kg"), std::string::npos) << trim.output;
   EXPECT_FALSE(std::filesystem::exists(dir.File("t.json")));
-  const auto cfd = RunHoverlab("derivatives --aero cfd --model " + kMoth + "manduca.json --out " + dir.File("d.json"));
-  EXPECT_EQ(cfd.status, 2);
-  EXPECT_FALSE(std::filesystem::exists(dir.File("d.json")));
   const auto delta = RunHoverlab("derivatives --model " + kMoth + "manduca.json --delta-u -1 --out " + dir.File("d.json"));
   EXPECT_EQ(delta.status, 2);
   EXPECT_NE(delta.output.find("delta_u_m_s"), std::string::npos) << delta.output;

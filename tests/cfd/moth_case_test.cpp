@@ -72,6 +72,28 @@ TEST(MothCaseTest, BadMothSectionsNameTheKey) {
                 .find("t_C_star"),
             std::string::npos);
   EXPECT_EQ(LoadWithMoth("{" + model + "}"), "");
+  // A steady prescribed motion (the CFD derivatives): only it has a velocity and a pitch rate.
+  EXPECT_NE(LoadWithMoth("{" + model + ", \"velocity_m_s\": [0.01, 0]}").find("moth.velocity_m_s"),
+            std::string::npos);
+  EXPECT_NE(LoadWithMoth("{" + model + ", \"motion\": \"prescribed\", \"controller\": {\"type\": \"idealised\"}}")
+                .find("moth.controller"),
+            std::string::npos);
+  EXPECT_EQ(LoadWithMoth("{" + model + ", \"motion\": \"prescribed\", \"velocity_m_s\": [0.01, -0.02], "
+                         "\"pitch_rate_rad_s\": 0.5}"),
+            "");
+}
+
+TEST(MothCaseTest, APrescribedMotionRoundTrips) {
+  testing::TempDir dir;
+  CfdCase c = LoadCfdCase(kCases + "moth_hover_fixed.json");
+  c.moth->motion = MothCfdSetup::Motion::kPrescribed;
+  c.moth->velocity_m_s = Eigen::Vector2d(0.01, -0.02);
+  c.moth->pitch_rate_rad_s = 0.5;
+  const CfdCase d = LoadCfdCase(dir.Write("prescribed.json", CaseToJson(c).dump(2)));
+  EXPECT_EQ(d.moth->motion, MothCfdSetup::Motion::kPrescribed);
+  EXPECT_EQ(d.moth->velocity_m_s, c.moth->velocity_m_s);
+  EXPECT_EQ(d.moth->pitch_rate_rad_s, 0.5);
+  EXPECT_EQ(CaseToJson(c), CaseToJson(d));
 }
 
 // The wings the CFD places are the wings the quasi-steady model flies (sim/flight/quasi_steady.cpp):

@@ -1,0 +1,67 @@
+// The study's stability derivatives with the Navier–Stokes solver as the aerodynamics (MODEL.md,
+// "Derivatives are computed, not guessed"): the same central differences as the quasi-steady ones
+// (sim/flight/derivatives.h, CentralDifferenceDerivatives), with each cycle mean from a CFD run.
+//
+// One run: the case's moth starts from rest in the hover posture and moves steadily (moth_case.h,
+// "prescribed"): the hinge at the lab velocity R(θ_w0) (u, w), with (u, w) the hinge velocity in
+// the stroke-plane frame (the inverse of u = cos θ_w v_x + sin θ_w v_z, w = −sin θ_w v_x +
+// cos θ_w v_z in two_body_dynamics.h), and body and stroke plane pitching together at q about the
+// hinge. The wings' force, rotated into the current stroke-plane frame, and their pitch moment
+// about the hinge are averaged over the last of N wingbeats (the first is the start-up of the
+// flow from rest). These are what the quasi-steady derivatives measure: the wing pair alone (the
+// blade elements have no body); the body's cycle means are reported beside them.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <limits>
+#include <vector>
+
+#include "sim/cfd/case_file.h"
+#include "sim/flight/derivatives.h"
+#include "sim/model/moth_model.h"
+
+namespace hoverlab::cfd {
+
+struct CfdDerivativeOptions : DerivativeSteps {
+  int wingbeats = 2;  // per run; the cycle mean is over the last (≥ 2: the first is start-up)
+  void Check() const;  // throws InputError
+};
+
+// HOVER (the case's moth) in the prescribed motion with hinge velocity (u, w) in the stroke-plane
+// frame and pitch rate q, from the hover posture (the initial tilt is kept; the derivatives'
+// reference state has none).
+MothCfdSetup PerturbedMothSetup(const MothCfdSetup& hover, const MothModel& model, const BodyMotion& motion);
+
+// A result whose defaults read as "not run".
+struct CfdCycleMean {
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  BodyMotion motion;
+  bool finite = false;  // the flow stayed finite through the whole run
+  // (F̄_s,x, F̄_s,z, M̄) in N, N, N·m over the last wingbeat: stroke-plane frame, nose-up moment
+  // about the hinge; the wings (what the derivatives use) and the body.
+  Eigen::Vector3d wings = Eigen::Vector3d::Constant(kNaN);
+  Eigen::Vector3d body = Eigen::Vector3d::Constant(kNaN);
+  long steps = 0;     // steps taken
+  double wall_s = 0;  // the run's wall time
+};
+
+// Runs case C (which has a moth) from rest with its moth in MOTION (PerturbedMothSetup) for
+// WINGBEATS wingbeats of MODEL. C's time step divides the wingbeat (asserted: callers check input).
+CfdCycleMean RunCfdCycleMean(const CfdCase& c, const MothModel& model, const BodyMotion& motion, int wingbeats);
+
+struct CfdDerivativesSummary {
+  AeroDerivatives derivatives;     // aero "cfd"; meaningful only when completed
+  std::vector<CfdCycleMean> runs;  // trim, +δu, −δu, +δw, −δw, +δq, −δq, as far as they went
+  bool completed = false;          // all seven runs stayed finite
+};
+
+// After each run: its index (0-based), the number of runs, and its result.
+using CfdRunProgress = std::function<void(int run, int runs, const CfdCycleMean& result)>;
+
+// The seven runs and the central differences. A run that goes non-finite ends the procedure
+// (completed false; the remaining runs are not made).
+CfdDerivativesSummary CfdDerivatives(const CfdCase& c, const MothModel& model, const CfdDerivativeOptions& options,
+                                     const CfdRunProgress& progress = {});
+
+}  // namespace hoverlab::cfd
