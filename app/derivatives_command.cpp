@@ -18,7 +18,10 @@ namespace fs = std::filesystem;
 
 struct DerivativesArgs {
   std::string aero = "quasi-steady", model_path, out_path, case_path;
-  DerivativeOptions options;
+  // The steps as given; where not given, the default of the aerodynamics chosen (DerivativeOptions
+  // for the quasi-steady ones, cfd::CfdDerivativeOptions for the CFD's).
+  double delta_u_m_s = 0, delta_w_m_s = 0, delta_q_rad_s = 0;
+  const CLI::Option* delta_options[3] = {nullptr, nullptr, nullptr};
   int wingbeats = 2;
   const CLI::Option* case_option = nullptr;
   const CLI::Option* wingbeats_option = nullptr;
@@ -34,7 +37,8 @@ std::string DefaultDerivativesCase(const std::string& model_path) {
 
 void PrintDerivatives(const AeroDerivatives& d, const std::string& model_path) {
   std::printf("%s, %s, about the hinge in the stroke-plane frame\n", model_path.c_str(), d.aero.c_str());
-  std::printf("  trim  F_s = (%.4e, %.4e) N   M = %.4e N m\n", d.trim_force_N.x(), d.trim_force_N.y(), d.trim_moment_Nm);
+  std::printf("  trim  F_s = (%.4e, %.4e) N   M = %.4e N m\n", d.trim_force_N.x(), d.trim_force_N.y(),
+              d.trim_moment_Nm);
   std::printf("  X_u %.4e  X_w %.4e  X_q %.4e\n", d.D_F(0, 0), d.D_F(0, 1), d.D_F(0, 2));
   std::printf("  Z_u %.4e  Z_w %.4e  Z_q %.4e\n", d.D_F(1, 0), d.D_F(1, 1), d.D_F(1, 2));
   std::printf("  M_u %.4e  M_w %.4e  M_q %.4e\n", d.D_M(0, 0), d.D_M(0, 1), d.D_M(0, 2));
@@ -55,8 +59,9 @@ cfd::CfdCase LoadDerivativesCase(const DerivativesArgs& args, const MothModel& m
   }
   cfd::CfdCase c = cfd::LoadCfdCase(path);
   if (!c.moth) {
-    throw InputError::In(path, "--case: the case has no \"moth\" section; the CFD derivatives fly the moth in a moth "
-                               "case (such as data/cases/moth_hover_fixed.json)");
+    throw InputError::In(path,
+                         "--case: the case has no \"moth\" section; the CFD derivatives fly the moth in a moth "
+                         "case (such as data/cases/moth_hover_fixed.json)");
   }
   if (c.moth->initial_tilt_deg != 0) {
     throw InputError::In(path, "moth.initial_tilt_deg: the derivatives are taken about the hover posture; expected 0");
@@ -73,24 +78,36 @@ cfd::CfdCase LoadDerivativesCase(const DerivativesArgs& args, const MothModel& m
   return c;
 }
 
-int RunCfdDerivatives(const DerivativesArgs& args, const MothModel& model) {
+// STEPS with the steps the user gave.
+void ApplySteps(const DerivativesArgs& args, DerivativeSteps* steps) {
+  if (args.delta_options[0]->count() > 0) steps->delta_u_m_s = args.delta_u_m_s;
+  if (args.delta_options[1]->count() > 0) steps->delta_w_m_s = args.delta_w_m_s;
+  if (args.delta_options[2]->count() > 0) steps->delta_q_rad_s = args.delta_q_rad_s;
+  steps->Check();
+}
+
+int RunCfdDerivatives(DerivativesArgs args) {
   cfd::CfdDerivativeOptions options;
-  static_cast<DerivativeSteps&>(options) = args.options;
+  ApplySteps(args, &options);
   options.wingbeats = args.wingbeats;
   options.Check();
+  const MothModel model = LoadMothModel(args.model_path);
+  if (args.case_path.empty()) args.case_path = DefaultDerivativesCase(args.model_path);
   const cfd::CfdCase c = LoadDerivativesCase(args, model);
   const cfd::Grid grid = c.MakeGrid();
-  std::printf("cfd derivatives of %s on %s: %d x %d x %d cells, dt %.4g s, %d wingbeats a run (the mean over the "
-              "last), 7 runs\n",
-              args.model_path.c_str(), args.case_path.c_str(), grid.n(0), grid.n(1), grid.n(2), c.options.dt_s,
-              options.wingbeats);
+  std::printf(
+      "cfd derivatives of %s on %s: %d x %d x %d cells, dt %.4g s, %d wingbeats a run (the mean over the "
+      "last), 7 runs\n",
+      args.model_path.c_str(), args.case_path.c_str(), grid.n(0), grid.n(1), grid.n(2), c.options.dt_s,
+      options.wingbeats);
   static const char* kRunNames[7] = {"trim", "+du", "-du", "+dw", "-dw", "+dq", "-dq"};
   auto progress = [](int run, int runs, const cfd::CfdCycleMean& r) {
-    std::printf("run %d/%d %-4s u %+.3g w %+.3g m/s q %+.3g rad/s: wings F_s (%.5e, %.5e) N M %.5e N m; body F_s "
-                "(%.4e, %.4e) N M %.4e N m; %ld steps, %.1f s%s\n",
-                run + 1, runs, kRunNames[run], r.motion.u_m_s, r.motion.w_m_s, r.motion.q_rad_s, r.wings.x(),
-                r.wings.y(), r.wings.z(), r.body.x(), r.body.y(), r.body.z(), r.steps, r.wall_s,
-                r.finite ? "" : " (the flow went non-finite)");
+    std::printf(
+        "run %d/%d %-4s u %+.3g w %+.3g m/s q %+.3g rad/s: wings F_s (%.5e, %.5e) N M %.5e N m; body F_s "
+        "(%.4e, %.4e) N M %.4e N m; %ld steps, %.1f s%s\n",
+        run + 1, runs, kRunNames[run], r.motion.u_m_s, r.motion.w_m_s, r.motion.q_rad_s, r.wings.x(), r.wings.y(),
+        r.wings.z(), r.body.x(), r.body.y(), r.body.z(), r.steps, r.wall_s,
+        r.finite ? "" : " (the flow went non-finite)");
   };
   const cfd::CfdDerivativesSummary summary = cfd::CfdDerivatives(c, model, options, progress);
   if (!summary.completed) {
@@ -106,20 +123,18 @@ int RunCfdDerivatives(const DerivativesArgs& args, const MothModel& model) {
   return 0;
 }
 
-int RunDerivatives(DerivativesArgs args) {
+int RunDerivatives(const DerivativesArgs& args) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // the CFD's progress lines appear as they happen
   if (args.aero != "quasi-steady" && args.aero != "cfd")
     throw InputError("--aero: expected quasi-steady or cfd, found '" + args.aero + "'");
   if (args.aero == "quasi-steady" && (args.case_option->count() > 0 || args.wingbeats_option->count() > 0))
     throw InputError(std::string(args.case_option->count() > 0 ? "--case" : "--wingbeats") +
                      ": only --aero cfd runs a CFD case");
-  args.options.Check();
+  if (args.aero == "cfd") return RunCfdDerivatives(args);
+  DerivativeOptions options;
+  ApplySteps(args, &options);
   const MothModel model = LoadMothModel(args.model_path);
-  if (args.aero == "cfd") {
-    if (args.case_path.empty()) args.case_path = DefaultDerivativesCase(args.model_path);
-    return RunCfdDerivatives(args, model);
-  }
-  const AeroDerivatives d = QuasiSteadyDerivatives(model, args.options);
+  const AeroDerivatives d = QuasiSteadyDerivatives(model, options);
   PrintDerivatives(d, args.model_path);
   WriteFileAtomically(args.out_path, AeroDerivativesToJson(d));
   std::printf("wrote %s\n", args.out_path.c_str());
@@ -134,9 +149,19 @@ Runner AddDerivativesCommand(CLI::App& app) {
   app.add_option("--model", args->model_path, "moth model, trimmed (hoverlab trim); with cfd it replaces the case's")
       ->required();
   app.add_option("--out", args->out_path, "derivatives file to write (D.json)")->required();
-  app.add_option("--delta-u", args->options.delta_u_m_s, "velocity step du, m/s")->capture_default_str();
-  app.add_option("--delta-w", args->options.delta_w_m_s, "velocity step dw, m/s")->capture_default_str();
-  app.add_option("--delta-q", args->options.delta_q_rad_s, "pitch-rate step dq, rad/s")->capture_default_str();
+  const DerivativeOptions qs;
+  const cfd::CfdDerivativeOptions cfd;
+  auto steps = [](double quasi_steady, double cfd_default) {
+    char text[96];
+    std::snprintf(text, sizeof text, " (default %g quasi-steady, %g cfd)", quasi_steady, cfd_default);
+    return std::string(text);
+  };
+  args->delta_options[0] =
+      app.add_option("--delta-u", args->delta_u_m_s, "velocity step du, m/s" + steps(qs.delta_u_m_s, cfd.delta_u_m_s));
+  args->delta_options[1] =
+      app.add_option("--delta-w", args->delta_w_m_s, "velocity step dw, m/s" + steps(qs.delta_w_m_s, cfd.delta_w_m_s));
+  args->delta_options[2] = app.add_option("--delta-q", args->delta_q_rad_s,
+                                          "pitch-rate step dq, rad/s" + steps(qs.delta_q_rad_s, cfd.delta_q_rad_s));
   args->case_option = app.add_option("--case", args->case_path,
                                      "cfd: moth case giving grid, fluid, time step and boundaries (default: "
                                      "cases/moth_hover_fixed.json beside the model's folder)");

@@ -24,7 +24,7 @@
 namespace hoverlab::cfd {
 
 struct CfdDerivativeOptions : DerivativeSteps {
-  int wingbeats = 2;  // per run; the cycle mean is over the last (≥ 2: the first is start-up)
+  int wingbeats = 2;   // per run; the cycle mean is over the last (≥ 2: the first is start-up)
   void Check() const;  // throws InputError
 };
 

@@ -32,17 +32,17 @@ MothFlow::MothFlow(const Grid& grid, const Boundaries& bc, const CfdOptions& opt
   }
 }
 
-MothPlacement PrescribedPlacement(const MothModel& model, const MothCfdSetup& setup, double t) {
+MothPlacement PrescribedPlacement(const MothModel& model, const MothCfdSetup& setup, double time_s) {
   const bool moving = setup.motion == MothCfdSetup::Motion::kPrescribed;
   const Eigen::Vector2d v = moving ? setup.velocity_m_s : Eigen::Vector2d::Zero();
   const double q = moving ? setup.pitch_rate_rad_s : 0.0;
   const double tilt = setup.initial_tilt_deg * std::numbers::pi / 180;
   MothPlacement p;
-  p.hinge_m = setup.hinge_m + Eigen::Vector3d(v.x(), 0, v.y()) * t;
+  p.hinge_m = setup.hinge_m + Eigen::Vector3d(v.x(), 0, v.y()) * time_s;
   p.hinge_velocity_m_s = v;
-  p.body_pitch_rad = model.body_pitch_rad + tilt + q * t;
+  p.body_pitch_rad = model.body_pitch_rad + tilt + q * time_s;
   p.body_pitch_rate_rad_s = q;
-  p.stroke_plane_rad = model.stroke_plane_rad + tilt + q * t;
+  p.stroke_plane_rad = model.stroke_plane_rad + tilt + q * time_s;
   p.stroke_plane_rate_rad_s = q;
   return p;
 }

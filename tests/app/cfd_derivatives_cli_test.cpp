@@ -42,9 +42,9 @@ TEST(CfdDerivativesCliTest, ACfdDerivativesFileFliesTheReducedModel) {
   double fx = 0, fz = 0, m = 0;
   const std::size_t at = run.output.find("trim u +0 w +0 m/s q +0 rad/s: wings F_s (");
   ASSERT_NE(at, std::string::npos) << run.output;
-  ASSERT_EQ(std::sscanf(run.output.c_str() + at, "trim u +0 w +0 m/s q +0 rad/s: wings F_s (%lf, %lf) N M %lf", &fx,
-                        &fz, &m),
-            3);
+  ASSERT_EQ(
+      std::sscanf(run.output.c_str() + at, "trim u +0 w +0 m/s q +0 rad/s: wings F_s (%lf, %lf) N M %lf", &fx, &fz, &m),
+      3);
   EXPECT_NEAR(d.trim_force_N.x(), fx, 1e-5 * std::abs(fx));
   EXPECT_NEAR(d.trim_force_N.y(), fz, 1e-5 * std::abs(fz));
   EXPECT_NEAR(d.trim_moment_Nm, m, 1e-5 * std::abs(m));
@@ -53,7 +53,8 @@ TEST(CfdDerivativesCliTest, ACfdDerivativesFileFliesTheReducedModel) {
                                "--derivatives " + dir.File("d.json") + " --out " + dir.File("sim"));
   ASSERT_EQ(sim.status, 0) << sim.output;
   const auto summary = nlohmann::json::parse(testing::ReadText(dir.File("sim/summary.json")));
-  EXPECT_EQ(summary["scenario"]["derivatives"], std::filesystem::absolute(dir.File("d.json")).lexically_normal().string())
+  EXPECT_EQ(summary["scenario"]["derivatives"],
+            std::filesystem::absolute(dir.File("d.json")).lexically_normal().string())
       << summary.dump(2);
   // It read this file's trim (JSON numbers round-trip exactly).
   EXPECT_EQ(summary["model"]["derivatives_file_trim_force_N"][0].get<double>(), d.trim_force_N.x());

@@ -65,8 +65,8 @@ TEST(DerivativesCliTest, AFlowThatGoesNonFiniteExitsWith3AndWritesNothing) {
   const std::string c = TinyHoverCase(dir, "wild.json", [](nlohmann::json& j) {
     j["initial"] = {{"type", "taylor_green"}, {"velocity_m_s", 200}, {"wavenumber_1_m", 39.27}};
   });
-  const auto run = RunHoverlab("derivatives --aero cfd --model " + kModel + " --case " + c + " --out " +
-                               dir.File("d.json"));
+  const auto run =
+      RunHoverlab("derivatives --aero cfd --model " + kModel + " --case " + c + " --out " + dir.File("d.json"));
   EXPECT_EQ(run.status, 3) << run.output;
   EXPECT_NE(run.output.find("non-finite"), std::string::npos) << run.output;
   EXPECT_EQ(run.output.find("run 2/7"), std::string::npos) << "runs after the diverged one\n" << run.output;
