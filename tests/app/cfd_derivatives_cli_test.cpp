@@ -28,14 +28,17 @@ TEST(CfdDerivativesCliTest, ACfdDerivativesFileFliesTheReducedModel) {
   c["moth"].erase("initial_tilt_deg");
   const std::string case_path = dir.Write("hover.json", c.dump(2));
   const std::string model = std::string(HOVERLAB_DATA_DIR) + "/moth/manduca_trimmed.json";
-  const auto run = RunHoverlab("derivatives --aero cfd --model " + model + " --case " + case_path +
-                               " --delta-u 0.1 --delta-w 0.1 --delta-q 1 --out " + dir.File("d.json"));
+  // The CFD's own default steps (cfd::CfdDerivativeOptions), not the quasi-steady 0.01.
+  const auto run =
+      RunHoverlab("derivatives --aero cfd --model " + model + " --case " + case_path + " --out " + dir.File("d.json"));
   ASSERT_EQ(run.status, 0) << run.output;
   for (int k = 1; k <= 7; ++k)
     EXPECT_NE(run.output.find("run " + std::to_string(k) + "/7"), std::string::npos) << run.output;
   const AeroDerivatives d = ReadAeroDerivatives(dir.File("d.json"));
   EXPECT_EQ(d.aero, "cfd");
   EXPECT_EQ(d.model, model);
+  EXPECT_DOUBLE_EQ(d.delta_u_m_s, 0.1);
+  EXPECT_DOUBLE_EQ(d.delta_w_m_s, 0.1);
   EXPECT_DOUBLE_EQ(d.delta_q_rad_s, 1.0);
   EXPECT_TRUE(d.D_F.allFinite() && d.D_M.allFinite());
   // The trim values are the trim run's cycle means, as its progress line prints them (6 digits).
