@@ -26,13 +26,14 @@ namespace hoverlab::cfd {
 struct CfdDerivativeOptions : DerivativeSteps {
   // Ten times MODEL.md's 0.01 m/s and a hundred times its 0.01 rad/s, because at 64³
   // (data/cases/moth_hover_fixed.json) the cycle means of nearly identical runs scatter by
-  // ≈ 7e-5 N in F_x and ≈ 2e-6 N·m in M (the wings cut the cells a little differently): the
-  // even part (F(+δ) + F(−δ))/2 − F(0) of the ±0.01 m/s u-runs is 7.1e-5 N (a smooth response
-  // makes it < 1e-6 N), as large as their odd part, 1.0e-4 N (X_u = −1.0e-2 N/(m/s), against
-  // −3.6e-3 from ±0.1 m/s). At 0.1 m/s the odd part of F_x is 3.6e-4 N, 35× its even part, and
-  // 0.1 m/s is 2 % of the wings' speed (the quasi-steady derivatives change by ≤ 1 %, Z_q 8 %,
-  // from 0.01 to 0.1 m/s and 1 rad/s); 1 rad/s moves the wingtip at q L ≈ 0.05 m/s. The moment
-  // derivatives stay at the scatter even so (≈ 1e-5 N·m/(m/s)): data/cases/PROVENANCE.md.
+  // σ ≈ 8e-5 N in F_s and ≈ 1.6e-6 N·m in M (the wings cut the cells a little differently; the
+  // runs are deterministic): the even parts (F(+δ) + F(−δ))/2 − F(0) of the ± pairs, which a
+  // smooth response keeps below 1e-6 N, are of that size. With ±0.01 m/s the u-response
+  // (X_u δ ≈ 5e-5 N) is below σ; a central difference carries σ/(√2 δ), 6e-4 N/(m/s) at 0.1 m/s,
+  // which resolves X_u, X_w, Z_w (and roughly Z_u, M_u, M_w) and not yet the q-derivatives.
+  // 0.1 m/s is 2 % of the wings' speed and 1 rad/s moves the wingtip at q L ≈ 0.05 m/s: the
+  // quasi-steady derivatives change by < 1 % from 0.01 to 0.3 m/s and 3 rad/s, so the O(δ²) term
+  // is not what limits them. The measured tables: data/cases/PROVENANCE.md.
   CfdDerivativeOptions() {
     delta_u_m_s = 0.1;
     delta_w_m_s = 0.1;
