@@ -24,20 +24,22 @@
 namespace hoverlab::cfd {
 
 struct CfdDerivativeOptions : DerivativeSteps {
-  // Ten times MODEL.md's 0.01 m/s and a hundred times its 0.01 rad/s, because at 64³
-  // (data/cases/moth_hover_fixed.json) the cycle means of nearly identical runs scatter by
-  // σ ≈ 8e-5 N in F_s and ≈ 1.6e-6 N·m in M (the wings cut the cells a little differently; the
-  // runs are deterministic): the even parts (F(+δ) + F(−δ))/2 − F(0) of the ± pairs, which a
-  // smooth response keeps below 1e-6 N, are of that size. With ±0.01 m/s the u-response
-  // (X_u δ ≈ 5e-5 N) is below σ; a central difference carries σ/(√2 δ), 6e-4 N/(m/s) at 0.1 m/s,
-  // which resolves X_u, X_w, Z_w (and roughly Z_u, M_u, M_w) and not yet the q-derivatives.
-  // 0.1 m/s is 2 % of the wings' speed and 1 rad/s moves the wingtip at q L ≈ 0.05 m/s: the
-  // quasi-steady derivatives change by < 1 % from 0.01 to 0.3 m/s and 3 rad/s, so the O(δ²) term
-  // is not what limits them. The measured tables: data/cases/PROVENANCE.md.
+  // Larger than MODEL.md's 0.01 m/s and 0.01 rad/s, because at 64³ (data/cases/
+  // moth_hover_fixed.json) the cycle means of nearly identical runs scatter by σ ≈ 8e-5 N in F_s
+  // and ≈ 1.6e-6 N·m in M (the wings cut the cells a little differently; the runs are
+  // deterministic): the even parts (F(+δ) + F(−δ))/2 − F(0) of the ± pairs, which a smooth
+  // response keeps below 1e-6 N at 0.01 m/s, are of that size, and the ±0.01 m/s u-response
+  // (X_u δ ≈ 4e-5 N) is below it. A central difference carries σ/(√2 δ): measured with δ = 0.05,
+  // 0.1 and 0.3 m/s (0.5, 1, 3 rad/s), the u- and q-derivatives agree with each other within it
+  // and reach the quasi-steady signs with S/N ≥ 3 only at 0.3 m/s and 3 rad/s (q L ≈ 0.15 m/s at
+  // the wingtip, 4 % of the wings' speed; the quasi-steady derivatives change by < 1 % from 0.01
+  // to 0.3 m/s and 3 rad/s). The w-response bends (Z_w −3.1e-3 at 0.1 m/s, −2.1e-3 at 0.3: a
+  // descent of 0.3 m/s meets the wake's ≈ 0.5–0.7 m/s downwash), so w keeps 0.1 m/s.
+  // The tables: data/cases/PROVENANCE.md.
   CfdDerivativeOptions() {
-    delta_u_m_s = 0.1;
+    delta_u_m_s = 0.3;
     delta_w_m_s = 0.1;
-    delta_q_rad_s = 1.0;
+    delta_q_rad_s = 3.0;
   }
   int wingbeats = 2;   // per run; the cycle mean is over the last (≥ 2: the first is start-up)
   void Check() const;  // throws InputError

@@ -37,9 +37,9 @@ TEST(CfdDerivativesCliTest, ACfdDerivativesFileFliesTheReducedModel) {
   const AeroDerivatives d = ReadAeroDerivatives(dir.File("d.json"));
   EXPECT_EQ(d.aero, "cfd");
   EXPECT_EQ(d.model, model);
-  EXPECT_DOUBLE_EQ(d.delta_u_m_s, 0.1);
+  EXPECT_DOUBLE_EQ(d.delta_u_m_s, 0.3);
   EXPECT_DOUBLE_EQ(d.delta_w_m_s, 0.1);
-  EXPECT_DOUBLE_EQ(d.delta_q_rad_s, 1.0);
+  EXPECT_DOUBLE_EQ(d.delta_q_rad_s, 3.0);
   EXPECT_TRUE(d.D_F.allFinite() && d.D_M.allFinite());
   // The trim values are the trim run's cycle means, as its progress line prints them (6 digits).
   double fx = 0, fz = 0, m = 0;
