@@ -15,10 +15,10 @@
 namespace hoverlab::cfd {
 namespace {
 
-const std::string kModel = std::string(HOVERLAB_DATA_DIR) + "/moth/manduca_trimmed.json";
+const std::string kShippedMoth = std::string(HOVERLAB_DATA_DIR) + "/moth/manduca_trimmed.json";
 
 SixDofMothModel ShippedMoth() {
-  const MothModel moth = LoadMothModel(kModel);
+  const MothModel moth = LoadMothModel(kShippedMoth);
   const MassProperties mass = ComputeMassProperties(moth);
   return MakeSixDofMothModel(MakeCfdFlightModel(moth, mass), mass);
 }
