@@ -41,8 +41,17 @@ TriangleMesh BodyMesh(const MothModel& model, int stations, int ring) {
   for (int j = 0; j < ring; ++j) mesh.triangles.emplace_back(0, ring_vertex(1, j + 1), ring_vertex(1, j));
   for (int i = 1; i + 1 < stations; ++i) {
     for (int j = 0; j < ring; ++j) {
-      mesh.triangles.emplace_back(ring_vertex(i, j), ring_vertex(i, j + 1), ring_vertex(i + 1, j + 1));
-      mesh.triangles.emplace_back(ring_vertex(i, j), ring_vertex(i + 1, j + 1), ring_vertex(i + 1, j));
+      // Ring vertex j mirrors in y to ring/2 − j, which maps one diagonal of a quad to the other
+      // diagonal of its mirror quad: split the quads on the −y side along the other diagonal, so
+      // the surface (not only its vertices) is mirror-symmetric, as the wings are.
+      const int a = ring_vertex(i, j), b = ring_vertex(i, j + 1), c = ring_vertex(i + 1, j + 1), d = ring_vertex(i + 1, j);
+      if (std::cos(2 * pi * (j + 0.5) / ring) >= 0) {
+        mesh.triangles.emplace_back(a, b, c);
+        mesh.triangles.emplace_back(a, c, d);
+      } else {
+        mesh.triangles.emplace_back(a, b, d);
+        mesh.triangles.emplace_back(b, c, d);
+      }
     }
   }
   for (int j = 0; j < ring; ++j) mesh.triangles.emplace_back(last, ring_vertex(stations - 1, j), ring_vertex(stations - 1, j + 1));

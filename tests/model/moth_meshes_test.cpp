@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -20,6 +21,26 @@ TEST(MothMeshesTest, MeshesAreClosedSolids) {
   EXPECT_TRUE(IsClosedAndOriented(BodyMesh(Model())));
   EXPECT_TRUE(IsClosedAndOriented(WingMesh(Model())));
   EXPECT_GT(ComputeSolidProperties(BodyMesh(Model())).volume_m3, 0);
+}
+
+// Every triangle's mirror image in y is a triangle of the body (vertex for vertex, to round-off),
+// at the CFD's ring of 12 and the default 36: the surface, not only its vertices, is symmetric, so
+// the nearest surface points of mirror-image grid points are mirror images (cfd/moth_flow_test.cpp).
+TEST(MothMeshesTest, BodyMeshIsItsOwnMirrorImage) {
+  for (int ring : {12, 36}) {
+    const TriangleMesh body = BodyMesh(Model(), 20, ring);
+    auto centroid = [&](const Eigen::Vector3i& t) {
+      return (body.vertices[t[0]] + body.vertices[t[1]] + body.vertices[t[2]]) / 3;
+    };
+    double worst = 0;
+    for (const Eigen::Vector3i& t : body.triangles) {
+      const Eigen::Vector3d mirrored = centroid(t).cwiseProduct(Eigen::Vector3d(1, -1, 1));
+      double nearest = 1;
+      for (const Eigen::Vector3i& u : body.triangles) nearest = std::min(nearest, (centroid(u) - mirrored).norm());
+      worst = std::max(worst, nearest);
+    }
+    EXPECT_LT(worst, 1e-15) << ring;
+  }
 }
 
 TEST(MothMeshesTest, BodyMeshMassPropertiesAgreeWithTheModelWithin2Percent) {
