@@ -15,6 +15,7 @@ add_library(hoverlab_cfd
   location_grid.cpp
   ray_parity.cpp
   closest_point.cpp
+  image_point_system.cpp
   ghost_cells.cpp
   surface_forces.cpp
   rigid_motion.cpp

@@ -47,6 +47,9 @@ GhostCells::GhostCells(const Grid& grid, const std::vector<TriangleMesh>& bodies
     for (Ghost& gh : loc.ghosts)
       for (int m = 0; m < 8; ++m)
         if (is_deep[gh.nodes[m]]) gh.weights[m] = 0;
+    std::vector<ImagePointRow> rows;
+    for (const Ghost& gh : loc.ghosts) rows.push_back(GhostRow(gh.index, gh.nodes, gh.weights, 0));
+    loc.system = ImagePointSystem(std::move(rows));
   }
 }
 
@@ -55,19 +58,7 @@ void GhostCells::ImposeVelocity(Array3 vel[3]) const {
     const Location& loc = location_[c];
     double* v = vel[c].data();
     for (std::ptrdiff_t p : loc.deep) v[p] = 0;
-    // u_GP = 2 u_BI − u_IP with u_BI = 0; the ghost's own weight is taken to the left side,
-    // other ghosts in the stencil are resolved by a few fixed-point sweeps.
-    for (int sweep = 0; sweep < 4; ++sweep)
-      for (const Ghost& gh : loc.ghosts) {
-        double others = 0, self = 0;
-        for (int m = 0; m < 8; ++m) {
-          if (gh.nodes[m] == gh.index)
-            self += gh.weights[m];
-          else
-            others += gh.weights[m] * v[gh.nodes[m]];
-        }
-        v[gh.index] = -others / (1 + self);
-      }
+    loc.system.Solve(v);
   }
 }
 

@@ -5,9 +5,9 @@
 // closest surface point BI (the body intercept) and the image point IP = GP + 2(BI − GP) in the
 // fluid. The ghost value makes the linear profile through GP and IP meet the boundary value at BI:
 //   u_GP = 2 u_BI − u_IP,   u_IP trilinear in the eight points of that component around IP,
-// where a neighbour that is itself a ghost takes its current ghost value (the small system is
-// solved by fixed-point sweeps; weights on ghosts are below one) and a neighbour deeper in the
-// solid takes the body velocity. Points deeper in the solid are set to the body velocity (zero).
+// where a neighbour that is itself a ghost is an unknown of the same small linear system
+// (image_point_system.h, solved to its tolerance) and a neighbour deeper in the solid takes the
+// body velocity. Points deeper in the solid are set to the body velocity (zero).
 #pragma once
 
 #include <cstdint>
@@ -15,6 +15,7 @@
 
 #include "sim/cfd/array3.h"
 #include "sim/cfd/grid.h"
+#include "sim/cfd/image_point_system.h"
 #include "sim/model/mesh.h"
 
 namespace hoverlab::cfd {
@@ -30,6 +31,8 @@ class GhostCells {
   const std::vector<std::uint8_t>& solid(int c) const { return location_[c].solid; }
   long ghost_count(int c) const { return static_cast<long>(location_[c].ghosts.size()); }
   long solid_count(int c) const;
+  // The ghost equations of velocity component c (for checks).
+  const ImagePointSystem& ghost_system(int c) const { return location_[c].system; }
 
  private:
   struct Ghost {
@@ -41,6 +44,7 @@ class GhostCells {
     std::vector<std::uint8_t> solid;  // 1 inside a body
     std::vector<std::ptrdiff_t> deep;  // solid points that are not ghosts
     std::vector<Ghost> ghosts;
+    ImagePointSystem system;  // the ghosts' equations
   };
   Location location_[4];
 };

@@ -47,7 +47,7 @@ MovingGhostCells::MovingGhostCells(const Grid& grid, std::vector<TriangleMesh> p
   surfaces_in_lab_ = parts_;
   motions_.assign(parts_.size(), RigidMotion{});
   for (int c = 0; c < 3; ++c) {
-    Location loc{LocationGrid(grid, c), {}, {}, {}, {}, {}, {}};
+    Location loc{LocationGrid(grid, c), {}, {}, {}, {}, {}, {}, {}};
     const Shape shape(loc.points);
     const std::size_t size = static_cast<std::size_t>(shape.s2) * (shape.n[2] + 2);
     loc.solid.assign(size, 0);
@@ -151,23 +151,16 @@ void MovingGhostCells::PlaceLocation(int c, FlowState* state, PlacementStats* st
         stencil(2 * bi.point - x, gh.nodes, gh.weights);
         loc.ghosts.push_back(gh);
       }
+  std::vector<ImagePointRow> rows;
+  for (const Ghost& gh : loc.ghosts) rows.push_back(GhostRow(gh.index, gh.nodes, gh.weights, gh.wall_velocity));
+  loc.ghost_system = ImagePointSystem(std::move(rows));
   stats->ghosts += static_cast<long>(loc.ghosts.size());
   stats->fresh += static_cast<long>(fresh.size());
   if (state == nullptr || fresh.empty()) return;
-  // u_F = u_w + λ (u_P − u_w): the point's own weight at P moved to the left side, other fresh
-  // points in the stencil resolved by a few fixed-point sweeps.
-  double* v = state->vel[c].data();
-  for (int sweep = 0; sweep < 3; ++sweep)
-    for (const Fresh& f : fresh) {
-      double others = 0, self = 0;
-      for (int m = 0; m < 8; ++m) {
-        if (f.nodes[m] == f.index)
-          self += f.weights[m];
-        else
-          others += f.weights[m] * v[f.nodes[m]];
-      }
-      v[f.index] = ((1 - f.lambda) * f.wall_velocity + f.lambda * others) / (1 - f.lambda * self);
-    }
+  // u_F = u_w + λ (u_P − u_w), other fresh points in the stencil unknowns of the same system.
+  std::vector<ImagePointRow> fresh_rows;
+  for (const Fresh& f : fresh) fresh_rows.push_back(FreshRow(f.index, f.nodes, f.weights, f.wall_velocity, f.lambda));
+  ImagePointSystem(std::move(fresh_rows)).Solve(state->vel[c].data());
 }
 
 void MovingGhostCells::AdjustHistory(const Array3 explicit_now[3], Array3 explicit_prev[3]) const {
@@ -180,17 +173,7 @@ void MovingGhostCells::ImposeVelocity(Array3 vel[3]) const {
     const Location& loc = location_[c];
     double* v = vel[c].data();
     for (std::size_t q = 0; q < loc.deep.size(); ++q) v[loc.deep[q]] = loc.deep_velocity[q];
-    for (int sweep = 0; sweep < 4; ++sweep)
-      for (const Ghost& gh : loc.ghosts) {
-        double others = 0, self = 0;
-        for (int m = 0; m < 8; ++m) {
-          if (gh.nodes[m] == gh.index)
-            self += gh.weights[m];
-          else
-            others += gh.weights[m] * v[gh.nodes[m]];
-        }
-        v[gh.index] = (2 * gh.wall_velocity - others) / (1 + self);
-      }
+    loc.ghost_system.Solve(v);
   }
 }
 

@@ -7,8 +7,9 @@
 // lies in the fluid, and the ghost value makes the linear profile through GP and IP meet the wall
 // velocity at BI:
 //   u_GP = 2 u_wall(BI) − u_IP,   u_wall(x) = v_o + ω × (x − o) of that part at tⁿ⁺¹,
-// with u_IP trilinear in the eight points around IP (ghost neighbours by fixed-point sweeps, points
-// deeper inside a part holding that part's rigid velocity, set first).
+// with u_IP trilinear in the eight points around IP (ghost neighbours unknowns of one small linear
+// system, image_point_system.h, solved to its tolerance; points deeper inside a part holding that
+// part's rigid velocity, set first).
 //
 // When a part moves a point can change side:
 // - fresh point (inside at tⁿ, fluid at tⁿ⁺¹): its tⁿ value was a ghost or solid value, not the
@@ -28,6 +29,7 @@
 
 #include "sim/cfd/flow_state.h"
 #include "sim/cfd/grid.h"
+#include "sim/cfd/image_point_system.h"
 #include "sim/cfd/immersed_boundary.h"
 #include "sim/cfd/location_grid.h"
 #include "sim/cfd/rigid_motion.h"
@@ -63,6 +65,8 @@ class MovingGhostCells : public ImmersedBoundary {
   // Solid flags of velocity component C's points, indexed like its Array3.
   const std::vector<std::uint8_t>& solid(int c) const { return location_[c].solid; }
   long ghost_count(int c) const { return static_cast<long>(location_[c].ghosts.size()); }
+  // The ghost equations of velocity component C at the current placement (for checks).
+  const ImagePointSystem& ghost_system(int c) const { return location_[c].ghost_system; }
 
  private:
   struct Ghost {
@@ -86,6 +90,7 @@ class MovingGhostCells : public ImmersedBoundary {
     std::vector<double> deep_velocity;
     std::vector<Ghost> ghosts;
     std::vector<std::ptrdiff_t> fresh;
+    ImagePointSystem ghost_system;  // the ghosts' equations
   };
   void PlaceLocation(int c, FlowState* state, PlacementStats* stats);
 

@@ -12,15 +12,11 @@
 #include "sim/cfd/projection.h"
 #include "sim/cfd/ray_parity.h"
 #include "sim/model/mesh.h"
+#include "tests/cfd/box_shapes.h"
 
 namespace hoverlab::cfd {
 namespace {
 
-Grid Box(int n) {
-  Grid g;
-  for (int d = 0; d < 3; ++d) g.axis[d] = Axis(AxisSpec{-1, 1, n, false, {}}, "axis");
-  return g;
-}
 
 TEST(ImmersedBoundaryTest, IcosphereIsClosedOutwardAndOfTheSphereVolume) {
   const TriangleMesh m = Icosphere(Eigen::Vector3d(0.1, 0, 0), 0.5, 4);
@@ -59,22 +55,13 @@ TEST(ImmersedBoundaryTest, ClosestPointCoversFaceEdgeAndVertexRegions) {
   EXPECT_TRUE(ClosestPointOnTriangle({1, 1, 0}, a, b, c).isApprox(Eigen::Vector3d(0.5, 0.5, 0)));
 }
 
-// A closed box, counter-clockwise seen from outside.
-TriangleMesh Box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-  TriangleMesh m;
-  for (int k = 0; k < 8; ++k)
-    m.vertices.emplace_back(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(), k & 4 ? hi.z() : lo.z());
-  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  return m;
-}
 
 // Beside a plane wall the ghost-cell reconstruction is exact for a linear profile: with the
 // wall at x = 0.3 and v = S (x − 0.3) in the fluid, every ghost takes S (x_GP − 0.3) (the image
 // point's trilinear stencil holds only fluid points and other ghosts), to rounding.
 TEST(ImmersedBoundaryTest, GhostValuesExtendALinearWallProfileExactly) {
   const Grid g = Box(32);
-  const TriangleMesh wall = Box(Eigen::Vector3d(-2, -2, -2), Eigen::Vector3d(0.3, 2, 2));
+  const TriangleMesh wall = BoxMesh(Eigen::Vector3d(-2, -2, -2), Eigen::Vector3d(0.3, 2, 2));
   ASSERT_TRUE(IsClosedAndOriented(wall));
   ASSERT_GT(ComputeSolidProperties(wall).volume_m3, 0);
   const GhostCells ghosts(g, {wall});

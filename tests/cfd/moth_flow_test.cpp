@@ -30,17 +30,50 @@ std::vector<MothStepRecord> Fly(int dof, int steps) {
   return records;
 }
 
+// The ghost equations of the tiny moth at its first placement couple in cycles (the wing roots'
+// image points lie inside the body, among its ghosts): the Jacobi spectral radius is 0.5–0.8 (0.78
+// the largest over a wingbeat), so the four in-place sweeps used before left residuals up to
+// 0.13 m/s (14 % of the wall speed). Solved, every equation holds to 1e-12 of the system's largest
+// value (velocities of a few m/s).
+TEST(MothFlowTest, GhostEquationsOfTheTinyMothHoldAfterImposeVelocity) {
+  CfdCase c = LoadCfdCase(kTinyCase);
+  const MothModel model = LoadMothModel(c.moth->model_path);
+  const Grid grid = c.MakeGrid();
+  MothFlow flow(grid, c.boundaries, c.options, model, *c.moth);
+  SetInitialCondition(c, grid, &flow.solver().state());
+  flow.Start();  // the projection's correction leaves the ghosts' equations: impose them again
+  Array3 vel[3] = {flow.solver().state().vel[0], flow.solver().state().vel[1], flow.solver().state().vel[2]};
+  flow.bodies().ImposeVelocity(vel);
+  double rho = 0;
+  for (int k = 0; k < 3; ++k) {
+    const ImagePointSystem& system = flow.bodies().ghost_system(k);
+    rho = std::max(rho, system.JacobiSpectralRadius());
+    EXPECT_EQ(system.WeakRows(), 0);
+    EXPECT_LT(system.Residual(vel[k].data()), 1e-11) << k;
+  }
+  EXPECT_GT(rho, 0.4);
+}
+
 // The grid is mirror-symmetric in y (cells centred on y = 0 in pairs), and so are the meshes (the
 // right wing is the left one mirrored) and the inside/outside flags at the start (checked while
 // writing this test: no mismatch of any part's flags with its mirror image). The lateral loads
 // would then be round-off, but they are not: after the first step F_y ≈ 0.02 W (up to ≈ 0.3 W
 // within the wingbeat), because the flow solver does not keep the mirror symmetry at this
 // resolution (mirrored ghost points near the body–wing-root junction get velocities ≈ 1 m/s
-// apart after the first projection; the ghost and fresh values are resolved by a few in-place
-// fixed-point sweeps in lexicographic order, ghost_cells.cpp / moving_body.cpp, which is the
-// likely cause). The same asymmetry in the coupled sphere is 1e-4 of the force
-// (rigid_body_coupling_test.cpp). So the 6DoF moth here rolls and yaws a little, and its placement
-// differs from the 3DoF one by a sideways fraction of a micrometre, which the staircase geometry
+// apart after the first projection). It is not the ghost equations: solved to 1e-12 instead of
+// four lexicographic sweeps (image_point_system.h), F_y is still 0.024 W at step 1 and up to
+// 0.27 W, and at the tolerance the ghost values of a mirror-symmetric field come out
+// mirror-symmetric for one part (image_point_system_test.cpp). Nor the Poisson tolerance (1e-13:
+// the same). Two sources found: the body mesh split every quad along the same diagonal, so its
+// surface was not its own mirror image (fixed, moth_meshes.cpp; by itself no smaller F_y); and
+// points inside both wing roots (a few per component, where the roots meet beside the body) are
+// owned by the lowest-numbered part, the left wing, both on the left and on the right, and v
+// points on the mirror plane inside both take one wing's wall velocity (3.8 m/s where symmetry
+// asks for 0). Owning such points by the nearest surface and holding the tied mirror-plane ones at
+// the wings' mean velocity (a change to MovingGhostCells::PlaceLocation, not made yet) cuts the
+// fluid's asymmetry after the start from 0.28 to 0.02 m/s and the peak F_y to 0.14 W, and leaves
+// mirror-plane points whose nearest body point is one of two mirror ties. So the 6DoF moth here
+// rolls and yaws a little, and its placement differs from the 3DoF one by a sideways fraction of a micrometre, which the staircase geometry
 // at 24³ turns into load differences of a few percent of the weight. What the test holds, with
 // bounds about three times the measured values (printed): roll and yaw below 0.5° (measured
 // 0.12°), the hinge's sideways drift below 0.1 mm (0.024 mm), and the longitudinal path within

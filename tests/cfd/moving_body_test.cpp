@@ -12,6 +12,7 @@
 #include "sim/cfd/closest_point.h"
 #include "sim/cfd/rigid_motion.h"
 #include "sim/cfd/triangle_bvh.h"
+#include "tests/cfd/box_shapes.h"
 
 namespace hoverlab::cfd {
 namespace {
@@ -79,21 +80,7 @@ TEST(MovingBodyTest, BvhNearestPointEqualsTheBruteForceSearch) {
   }
 }
 
-Grid Box(int n) {
-  Grid g;
-  for (int d = 0; d < 3; ++d) g.axis[d] = Axis(AxisSpec{-1, 1, n, false, {}}, "axis");
-  return g;
-}
 
-// A closed box, counter-clockwise seen from outside.
-TriangleMesh BoxMesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-  TriangleMesh m;
-  for (int k = 0; k < 8; ++k)
-    m.vertices.emplace_back(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(), k & 4 ? hi.z() : lo.z());
-  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
-  return m;
-}
 
 // A slab (solid for x < x_w) sliding along y at V and moving along x: beside a plane wall the
 // reconstruction is exact for a linear profile. With v = V + S (x − x_w) in the fluid, every ghost
