@@ -6,8 +6,9 @@
 // fresh point F:   a = −λ w, the weights at the point P on its normal, b = (1 − λ) u_wall(BI)
 //                  (u_F = u_wall + λ (u_P − u_wall), §2.4).
 // A node n_im that is not a point of the system holds a known value (fluid, or deeper inside a
-// body, set before). Points whose stencils hold other points of the system couple, strongly at a
-// wing two cells thick, where one side's image stencil reaches the other side's ghosts.
+// body, set before). Points whose stencils hold other points of the system couple: at a lone
+// plate two cells thick the coupling is acyclic, in the moth (body and wing roots a few cells
+// across at 24³–64³) it forms cycles with a Jacobi spectral radius up to 0.7–0.8.
 //
 // The system is solved, not swept a fixed number of times: Gauss–Seidel sweeps in the order of the
 // points' array indices (so the result does not depend on the order the rows are given in) from
@@ -17,7 +18,8 @@
 // row sums (Σ_others w)/(1 + w_self) ≤ 1 (ghosts; (λ Σ_others w)/(1 − λ w_self) < 1 fresh), so the
 // sweeps converge unless a set of ghosts sees only each other with no weight on themselves; if
 // they have not converged after the cap, the system is solved directly (sparse LU), so the
-// returned values always satisfy the equations to the tolerance or round-off.
+// returned values satisfy the equations to the tolerance or round-off (a singular system, which
+// the geometry should not produce, keeps the swept values and its summary says so).
 #pragma once
 
 #include <cstddef>
@@ -61,8 +63,9 @@ class ImagePointSystem {
   ImagePointSolveSummary Solve(double* v, const ImagePointSolveOptions& options = {}) const;
   // max_i |u_i + Σ_m a_im u(n_im) − b_i| at the values of V.
   double Residual(const double* v) const;
-  // Power iteration on |J|, J the Jacobi matrix of the coupled points (its spectral radius, the
-  // asymptotic contraction per Jacobi sweep; Gauss–Seidel contracts at most as fast squared).
+  // Power iteration on |J|, J the Jacobi matrix of the system (its spectral radius is the
+  // asymptotic contraction per Jacobi sweep; with J ≥ 0 and a radius below one, Gauss–Seidel
+  // contracts faster, Stein–Rosenberg).
   double JacobiSpectralRadius(int iterations = 300) const;
   // Rows whose weight on other points of the system is at least their diagonal (not strictly
   // diagonally dominant).

@@ -30,9 +30,8 @@ std::vector<MothStepRecord> Fly(int dof, int steps) {
   return records;
 }
 
-// The ghost equations of the tiny moth at its first placement couple in cycles (the wing roots'
-// image points lie inside the body, among its ghosts): the Jacobi spectral radius is 0.5–0.8 (0.78
-// the largest over a wingbeat), so the four in-place sweeps used before left residuals up to
+// The ghost equations of the tiny moth couple in cycles: the Jacobi spectral radius is 0.5–0.8
+// (0.78 the largest over a wingbeat; 0.70 in the 64³ hover case), so the four in-place sweeps used before left residuals up to
 // 0.13 m/s (14 % of the wall speed). Solved, every equation holds to 1e-12 of the system's largest
 // value (velocities of a few m/s).
 TEST(MothFlowTest, GhostEquationsOfTheTinyMothHoldAfterImposeVelocity) {
