@@ -71,7 +71,7 @@ MovingGhostCells::MovingGhostCells(const Grid& grid, std::vector<TriangleMesh> p
   surfaces_in_lab_ = parts_;
   motions_.assign(parts_.size(), RigidMotion{});
   for (int c = 0; c < 3; ++c) {
-    Location loc{LocationGrid(grid, c), {}, {}, {}, {}, {}, {}, {}};
+    Location loc{LocationGrid(grid, c), {}, {}, {}, {}, {}, {}, {}, {}};
     const Shape shape(loc.points);
     const std::size_t size = static_cast<std::size_t>(shape.s2) * (shape.n[2] + 2);
     loc.solid.assign(size, 0);
