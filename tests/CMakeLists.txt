@@ -11,14 +11,18 @@ hoverlab_target_defaults(hoverlab_test_support)
 # the same cores (two 2-thread cavity runs side by side on the 2-core machine took 3.5× as long,
 # waiting at barriers).
 function(hoverlab_test_binary name)
-  cmake_parse_arguments(ARG "" "LABEL;PROCESSORS" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL;PROCESSORS;ENVIRONMENT" "SOURCES;LIBS" ${ARGN})
   if(NOT ARG_PROCESSORS)
     set(ARG_PROCESSORS 1)
   endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} hoverlab_test_support GTest::gtest_main GTest::gmock)
   hoverlab_target_defaults(${name})
-  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} PROCESSORS ${ARG_PROCESSORS} DISCOVERY_TIMEOUT 60)
+  set(properties LABELS ${ARG_LABEL} PROCESSORS ${ARG_PROCESSORS})
+  if(ARG_ENVIRONMENT)
+    list(APPEND properties ENVIRONMENT "${ARG_ENVIRONMENT}")
+  endif()
+  gtest_discover_tests(${name} PROPERTIES ${properties} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 hoverlab_test_binary(core_test LABEL unit
@@ -85,7 +89,17 @@ foreach(target cfd_test cfd_validation_test cfd_slow_test)
 endforeach()
 # HYPRE against our multigrid, in a binary of its own: it starts MPI (see the file's comment).
 if(HOVERLAB_HYPRE)
-  hoverlab_test_binary(cfd_hypre_test LABEL unit SOURCES cfd/hypre_poisson_test.cpp LIBS hoverlab_cfd)
+  # Under the sanitizers without the leak check: at exit LeakSanitizer's tracer faults on a garbage
+  # dynamic-TLS entry that OpenMPI's unloaded plugins leave (LSAN_OPTIONS=verbosity=1 shows
+  # "DTLS 11 at 0x3f68-0x40000506a", then "Tracer caught signal 11", after every test passed), and
+  # use_tls=0 turns libgomp's thread pool, held in TLS, into a false leak. Address and undefined-
+  # behaviour checks stay on; the multigrid and the flow step are leak-checked in cfd_test.
+  set(hypre_env "")
+  if(HOVERLAB_SANITIZE)
+    set(hypre_env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
+  hoverlab_test_binary(cfd_hypre_test LABEL unit SOURCES cfd/hypre_poisson_test.cpp LIBS hoverlab_cfd
+    ENVIRONMENT "${hypre_env}")
 endif()
 
 # hoverlab_fitting: the controller fit (unit), and the coverage of its intervals over ten seeds
