@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 
+#include "sim/cfd/boundary.h"
 #include "sim/cfd/grid.h"
 #include "sim/model/mesh.h"
 
@@ -13,6 +14,18 @@ inline Grid Box(int n) {
   Grid g;
   for (int d = 0; d < 3; ++d) g.axis[d] = Axis(AxisSpec{-1, 1, n, false, {}}, "axis");
   return g;
+}
+
+// N cells per axis on [−half, half]³, periodic all round (the coupled-sphere tests).
+inline Grid PeriodicCube(double half_m, int n) {
+  Grid g;
+  for (int d = 0; d < 3; ++d) g.axis[d] = Axis(AxisSpec{-half_m, half_m, n, true, {}}, "axis");
+  return g;
+}
+inline Boundaries PeriodicBoundaries() {
+  Boundaries bc;
+  for (auto& f : bc.face) f.type = BoundaryType::kPeriodic;
+  return bc;
 }
 
 // A closed box, counter-clockwise seen from outside.

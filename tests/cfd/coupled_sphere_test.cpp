@@ -13,6 +13,7 @@
 #include <numbers>
 
 #include "sim/cfd/body_meshes.h"
+#include "tests/cfd/box_shapes.h"
 #include "sim/cfd/moving_body.h"
 #include "sim/cfd/moving_surface_forces.h"
 #include "sim/cfd/projection.h"
@@ -40,10 +41,8 @@ double FluidMomentumX(const Grid& grid, const FlowState& state, const MovingGhos
 TEST(CoupledSphereTest, MomentumOfBodyAndFluidIsConserved) {
   const double R = 1, rho = 1, nu = 0.1, U0 = 1, dt = 0.02;
   const int n = 36;
-  Grid grid;
-  for (int d = 0; d < 3; ++d) grid.axis[d] = Axis(AxisSpec{-3 * R, 3 * R, n, true, {}}, "axis");
-  Boundaries bc;
-  for (auto& f : bc.face) f.type = BoundaryType::kPeriodic;
+  const Grid grid = PeriodicCube(3 * R, n);
+  const Boundaries bc = PeriodicBoundaries();
   CfdOptions options;
   options.density_kg_m3 = rho;
   options.kinematic_viscosity_m2_s = nu;

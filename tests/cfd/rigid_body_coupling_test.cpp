@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "sim/cfd/body_meshes.h"
+#include "tests/cfd/box_shapes.h"
 #include "sim/cfd/moth_bodies.h"
 #include "sim/cfd/moth_flow.h"
 #include "sim/cfd/moving_body.h"
@@ -346,10 +347,8 @@ TEST(RigidBodyCouplingTest, SixDofMothInSymmetricFlightIsTheThreeDofMoth) {
 TEST(RigidBodyCouplingTest, SixDofSphereInTheFlowRepeatsTheThreeDofRun) {
   const double R = 1, rho = 1, nu = 0.1, dt = 0.02, spin = 1.0;
   const Eigen::Vector2d launch(0.8, 0.6);  // (x, z), m/s
-  Grid grid;
-  for (int d = 0; d < 3; ++d) grid.axis[d] = Axis(AxisSpec{-3 * R, 3 * R, 24, true, {}}, "axis");
-  Boundaries bc;
-  for (auto& f : bc.face) f.type = BoundaryType::kPeriodic;
+  const Grid grid = PeriodicCube(3 * R, 24);
+  const Boundaries bc = PeriodicBoundaries();
   CfdOptions options;
   options.density_kg_m3 = rho;
   options.kinematic_viscosity_m2_s = nu;
