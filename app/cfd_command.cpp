@@ -34,10 +34,9 @@ int RunCfd(const CfdArgs& args) {
   cfd::CfdCase c = cfd::LoadCfdCase(args.case_path);
   if (args.steps >= 0) c.steps = args.steps;
   if (c.moth) {
-    // Moving bodies: the placement and the flight state are not in a checkpoint yet.
-    if (!args.restart_path.empty())
-      throw InputError::In(args.case_path, "moth: a case with a moving moth cannot be restarted from a checkpoint");
-    return RunMothCfd(c, c.steps, args.out_dir);
+    MothCfdRunOptions options;
+    options.restart_path = args.restart_path;
+    return RunMothCfd(c, c.steps, args.out_dir, options);
   }
   const cfd::Grid grid = c.MakeGrid();
   const std::vector<TriangleMesh> bodies = c.MakeBodies();

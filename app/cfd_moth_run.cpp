@@ -7,12 +7,14 @@
 #include <filesystem>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 #include "core/atomic_output.h"
 #include "core/csv_writer.h"
 #include "core/constants.h"
 #include "core/input_error.h"
+#include "sim/cfd/checkpoint.h"
 #include "sim/cfd/moth_flow.h"
 #include "sim/cfd/vtk_output.h"
 
@@ -39,17 +41,30 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
   const MothModel model = LoadMothModel(c.moth->model_path);
   const cfd::Grid grid = c.MakeGrid();
   cfd::MothFlow flow(grid, c.boundaries, c.options, model, *c.moth);
-  cfd::SetInitialCondition(c, grid, &flow.solver().state());
-  flow.Start();
+  if (options.restart_path.empty()) {
+    cfd::SetInitialCondition(c, grid, &flow.solver().state());
+    flow.Start();
+  } else {
+    cfd::Checkpoint checkpoint = cfd::ReadCheckpointWithMotion(options.restart_path, grid, c.options.dt_s);
+    if (checkpoint.motion.empty())
+      throw InputError::In(options.restart_path, "checkpoint of a case without a moving moth");
+    try {
+      flow.Resume(std::move(checkpoint.state), checkpoint.motion);
+    } catch (const std::invalid_argument& e) {
+      throw InputError::In(options.restart_path, std::string("not a checkpoint of this case: ") + e.what());
+    }
+  }
+  const long first_step = flow.solver().state().step;
   std::filesystem::create_directories(out_dir);
   const std::filesystem::path dir(out_dir);
   WriteFileAtomically((dir / "case.json").string(), cfd::CaseToJson(c).dump(2) + "\n");
   const double period = model.period_s, dt = c.options.dt_s;
   const double steps_per_wingbeat = period / dt;
   std::printf(
-      "cfd %s: %d x %d x %d cells (%ld), dt %.4g s (%.1f steps per wingbeat), steps 0..%ld, moth %s (%s), "
+      "cfd %s: %d x %d x %d cells (%ld), dt %.4g s (%.1f steps per wingbeat), steps %ld..%ld, moth %s (%s), "
       "wings %.2f cells thick\n",
-      c.name.c_str(), grid.n(0), grid.n(1), grid.n(2), grid.cells(), dt, steps_per_wingbeat, steps, model.name.c_str(),
+      c.name.c_str(), grid.n(0), grid.n(1), grid.n(2), grid.cells(), dt, steps_per_wingbeat, first_step, steps,
+      model.name.c_str(),
       c.moth->dof == 6 ? "free in 6DoF" : cfd::MothMotionName(c.moth->motion), c.moth->wing_thickness_cells);
 
   AtomicOutputGroup outputs;
@@ -89,6 +104,10 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
                         cfd::VtkRectilinearGrid(grid, flow.solver().state(), c.options.density_kg_m3,
                                                 flow.bodies().CellSolidFlags(), "hoverlab cfd " + c.name));
   };
+  const std::string checkpoint = (dir / "checkpoint.bin").string();
+  auto write_checkpoint = [&] {
+    cfd::WriteCheckpoint(checkpoint, grid, dt, flow.solver().state(), flow.MotionRecord());
+  };
   std::string outcome = "completed";
   std::vector<double> fz;
   double largest_roll = 0, largest_yaw = 0, largest_side_force = 0;
@@ -100,7 +119,9 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
     const long step = r.flow.step;
     if (!r.flow.finite || !r.force_N.allFinite()) {
       outcome = "diverged";
-      std::printf("step %ld t %.6g s: the flow is no longer finite (CFL %.3g); stopped\n", step, r.time_s, r.flow.cfl);
+      std::printf("step %ld t %.6g s: the flow is no longer finite (CFL %.3g); stopped. The last checkpoint (if any) "
+                  "is %s\n",
+                  step, r.time_s, r.flow.cfl, checkpoint.c_str());
       break;
     }
     if (!r.flow.poisson_converged) ++unconverged;
@@ -151,29 +172,38 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
                     attitude.yaw_rad * kDegPerRad, r.force_N.y() / flow.weight_N());
       std::printf("\n");
     }
+    if (c.output.checkpoint_every > 0 && step % c.output.checkpoint_every == 0) write_checkpoint();
     if (c.output.fields_every > 0 && step % c.output.fields_every == 0) write_fields(step);
     if (options.progress) options.progress(step, steps);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (outcome == "completed") write_fields(flow.solver().state().step);
-  // Cycle means of F_z over whole wingbeats: the last one, and all but the first (start-up).
+  if (outcome == "completed") {
+    write_checkpoint();
+    write_fields(flow.solver().state().step);
+  }
+  // Cycle means of F_z over the whole wingbeats (counted from t = 0) that this run has every step
+  // of: wingbeat b holds steps b·N + 1 … (b + 1)·N, fz[i] is step first_step + 1 + i.
   const long per_beat = std::lround(steps_per_wingbeat);
-  const long beats = static_cast<long>(fz.size()) / per_beat;
-  auto mean_over = [&](long first_beat, long last_beat) {
+  const long last_step = first_step + static_cast<long>(fz.size());
+  const long first_beat = (first_step + per_beat - 1) / per_beat, end_beat = last_step / per_beat;
+  const long beats = std::max(0L, end_beat - first_beat);
+  auto mean_over = [&](long from_beat, long to_beat) {
     double sum = 0;
-    for (long n = first_beat * per_beat; n < last_beat * per_beat; ++n) sum += fz[n];
-    return sum / static_cast<double>((last_beat - first_beat) * per_beat);
+    for (long n = from_beat * per_beat; n < to_beat * per_beat; ++n) sum += fz[n - first_step];
+    return sum / static_cast<double>((to_beat - from_beat) * per_beat);
   };
   std::ostringstream summary;
-  summary << "{\n  \"outcome\": \"" << outcome << "\",\n  \"step\": " << flow.solver().state().step
-          << ",\n  \"time_s\": " << FormatNumber(flow.solver().time_s()) << ",\n  \"wingbeats_completed\": " << beats
+  summary << "{\n  \"outcome\": \"" << outcome << "\",\n  \"first_step\": " << first_step
+          << ",\n  \"step\": " << flow.solver().state().step << ",\n  \"time_s\": "
+          << FormatNumber(flow.solver().time_s()) << ",\n  \"wingbeats_completed\": " << beats
           << ",\n  \"weight_N\": " << FormatNumber(flow.weight_N());
   if (beats >= 1 && std::abs(steps_per_wingbeat - static_cast<double>(per_beat)) < 1e-6) {
     summary << ",\n  \"last_wingbeat_mean_Fz_over_weight\": "
-            << FormatNumber(mean_over(beats - 1, beats) / flow.weight_N());
-    if (beats >= 2)
+            << FormatNumber(mean_over(end_beat - 1, end_beat) / flow.weight_N());
+    const long after_first = std::max(first_beat, 1L);
+    if (end_beat > after_first)
       summary << ",\n  \"mean_Fz_over_weight_after_first_wingbeat\": "
-              << FormatNumber(mean_over(1, beats) / flow.weight_N());
+              << FormatNumber(mean_over(after_first, end_beat) / flow.weight_N());
   }
   if (six_dof)
     summary << ",\n  \"dof\": 6,\n  \"final_body_roll_deg\": " << FormatNumber(attitude.roll_rad * kDegPerRad)

@@ -22,12 +22,18 @@ std::string FieldsFileName(long step);
 // What a caller may add to a run (`hoverlab replay --cfd` draws its progress bar with it).
 struct MothCfdRunOptions {
   std::function<void(long step, long steps)> progress;  // after every step; empty: none
+  // Continue from this checkpoint (checkpoint.bin of an earlier run of the same case) instead of
+  // starting from the case's initial field; empty: start.
+  std::string restart_path;
 };
 
-// Runs C (which has a moth) for STEPS steps into OUT_DIR: forces.csv (loads of body and wings,
+// Runs C (which has a moth) up to step STEPS into OUT_DIR: forces.csv (loads of body and wings,
 // placement, control torque, solver diagnostics per step), summary.json (cycle means of the
-// vertical force against the weight, time per wingbeat, the run's wall time), case.json and VTK
-// fields. Returns the exit status (3 when the flow diverged).
+// vertical force against the weight over the whole wingbeats of this run, counted from t = 0;
+// time per wingbeat, the run's wall time), case.json, VTK fields and checkpoint.bin (every
+// output.checkpoint_every steps and at the end; a diverged run keeps the last one). A restarted
+// run's files cover the steps after its checkpoint. Returns the exit status (3 when the flow
+// diverged); a checkpoint that is not of this case throws InputError naming it.
 int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, const MothCfdRunOptions& options = {});
 
 }  // namespace hoverlab::app

@@ -11,7 +11,9 @@
 namespace hoverlab::cfd {
 namespace {
 
-constexpr char kMagic[] = "hoverlab cfd checkpoint 1\n";
+constexpr char kMagic[] = "hoverlab cfd checkpoint 2\n";
+constexpr char kMagicWithoutMotion[] = "hoverlab cfd checkpoint 1\n";  // same length
+static_assert(sizeof kMagic == sizeof kMagicWithoutMotion);
 
 template <typename T>
 void Put(std::string& out, const T& value) {
@@ -36,6 +38,15 @@ class Reader {
     std::memcpy(values.data(), bytes_.data() + at_, count * sizeof(double));
     at_ += count * sizeof(double);
   }
+  // A record of any length (its count is checked against the bytes left before anything is allocated).
+  std::vector<double> Record() {
+    const auto count = Get<std::uint64_t>();
+    if (count > (bytes_.size() - at_) / sizeof(double)) throw InputError::In(path_, "checkpoint is truncated");
+    std::vector<double> values(count);
+    std::memcpy(values.data(), bytes_.data() + at_, count * sizeof(double));
+    at_ += count * sizeof(double);
+    return values;
+  }
   bool AtEnd() const { return at_ == bytes_.size(); }
 
  private:
@@ -48,7 +59,7 @@ class Reader {
 
 }  // namespace
 
-std::string CheckpointBytes(const Grid& grid, double dt_s, const FlowState& state) {
+std::string CheckpointBytes(const Grid& grid, double dt_s, const FlowState& state, const std::vector<double>& motion) {
   std::string out(kMagic);
   for (int d = 0; d < 3; ++d) Put(out, static_cast<std::int32_t>(grid.n(d)));
   Put(out, static_cast<std::int64_t>(state.step));
@@ -61,18 +72,30 @@ std::string CheckpointBytes(const Grid& grid, double dt_s, const FlowState& stat
   for (int d = 0; d < 3; ++d) put_array(state.vel[d]);
   put_array(state.phi);
   for (int d = 0; d < 3; ++d) put_array(state.explicit_prev[d]);
+  Put(out, static_cast<std::uint64_t>(motion.size()));
+  out.append(reinterpret_cast<const char*>(motion.data()), motion.size() * sizeof(double));
   return out;
 }
 
-void WriteCheckpoint(const std::string& path, const Grid& grid, double dt_s, const FlowState& state) {
-  WriteFileAtomically(path, CheckpointBytes(grid, dt_s, state));
+void WriteCheckpoint(const std::string& path, const Grid& grid, double dt_s, const FlowState& state,
+                     const std::vector<double>& motion) {
+  WriteFileAtomically(path, CheckpointBytes(grid, dt_s, state, motion));
 }
 
 FlowState ReadCheckpoint(const std::string& path, const Grid& grid, double dt_s) {
+  Checkpoint c = ReadCheckpointWithMotion(path, grid, dt_s);
+  if (!c.motion.empty())
+    throw InputError::In(path, "checkpoint of a case with a moving moth: restart it with that case");
+  return std::move(c.state);
+}
+
+Checkpoint ReadCheckpointWithMotion(const std::string& path, const Grid& grid, double dt_s) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError::In(path, "cannot open checkpoint for reading");
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (bytes.compare(0, sizeof kMagic - 1, kMagic) != 0) throw InputError::In(path, "not a hoverlab cfd checkpoint");
+  const bool with_motion = bytes.compare(0, sizeof kMagic - 1, kMagic) == 0;
+  if (!with_motion && bytes.compare(0, sizeof kMagicWithoutMotion - 1, kMagicWithoutMotion) != 0)
+    throw InputError::In(path, "not a hoverlab cfd checkpoint");
   Reader r(std::move(bytes), path);
   for (int d = 0; d < 3; ++d)
     if (r.Get<std::int32_t>() != grid.n(d))
@@ -84,8 +107,10 @@ FlowState ReadCheckpoint(const std::string& path, const Grid& grid, double dt_s)
   for (int d = 0; d < 3; ++d) r.Array(state.vel[d].values());
   r.Array(state.phi.values());
   for (int d = 0; d < 3; ++d) r.Array(state.explicit_prev[d].values());
+  Checkpoint out{std::move(state), {}};
+  if (with_motion) out.motion = r.Record();
   if (!r.AtEnd()) throw InputError::In(path, "checkpoint has trailing bytes");
-  return state;
+  return out;
 }
 
 }  // namespace hoverlab::cfd

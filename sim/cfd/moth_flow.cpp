@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "sim/cfd/momentum_balance.h"
 #include "sim/cfd/moving_surface_forces.h"
@@ -66,15 +67,19 @@ StepStats MothFlow::Start() {
 }
 
 MothStepRecord MothFlow::Step() {
-  const double t_next = solver_.time_s() + solver_.options().dt_s;
+  // tⁿ⁺¹ as the solver will state it after the step ((n + 1) dt, not tⁿ + dt, which differs in the
+  // last bit): a restart (Resume) places the parts at exactly the time the interrupted run did.
+  const double t_next = static_cast<double>(solver_.state().step + 1) * solver_.options().dt_s;
   double control_torque = 0;
   if (flight_) {
     flight_->Step(loads_);
+    placement_loads_ = loads_;
     const FlightDynamics<double> dynamics = flight_->Evaluate(loads_);
     placement_ = PlacementOf(flight_->state(), dynamics.derivative);
     control_torque = flight_->ControlTorque(dynamics, loads_);
   } else if (flight6_) {
     flight6_->Step(loads6_);
+    placement_loads6_ = loads6_;
     const SixDofDynamics dynamics = flight6_->Evaluate(loads6_);
     placement_ = SixDofMothPlacement(flight6_->state(), dynamics.derivative);
     control_torque = flight6_->ControlTorque(dynamics);
@@ -88,6 +93,74 @@ MothStepRecord MothFlow::Step() {
   loads_ = record.loads;
   loads6_ = record.loads6;
   return record;
+}
+
+namespace {
+
+// The first entry of a motion record: which kind of moth wrote it.
+enum class RecordKind { kHeld = 1, kFree3Dof = 3, kFree6Dof = 6 };
+
+void Append(std::vector<double>* out, const Eigen::VectorXd& v) { out->insert(out->end(), v.data(), v.data() + v.size()); }
+
+}  // namespace
+
+std::vector<double> MothFlow::MotionRecord() const {
+  std::vector<double> out;
+  if (flight_) {
+    out.push_back(static_cast<double>(RecordKind::kFree3Dof));
+    Append(&out, placement_loads_.force_in_lab_N);
+    out.push_back(placement_loads_.wing_moment_Nm);
+    out.push_back(placement_loads_.body_moment_Nm);
+    const std::vector<double> flight = flight_->Record();
+    out.insert(out.end(), flight.begin(), flight.end());
+  } else if (flight6_) {
+    out.push_back(static_cast<double>(RecordKind::kFree6Dof));
+    Append(&out, placement_loads6_.force_in_lab_N);
+    Append(&out, placement_loads6_.body_moment_in_lab_Nm);
+    Append(&out, placement_loads6_.wing_moment_in_lab_Nm);
+    const std::vector<double> flight = flight6_->Record();
+    out.insert(out.end(), flight.begin(), flight.end());
+  } else {
+    out.push_back(static_cast<double>(RecordKind::kHeld));  // the placement is a function of time
+  }
+  return out;
+}
+
+MothStepRecord MothFlow::Resume(FlowState state, const std::vector<double>& record) {
+  const RecordKind kind = flight_ ? RecordKind::kFree3Dof : flight6_ ? RecordKind::kFree6Dof : RecordKind::kHeld;
+  const std::size_t loads = kind == RecordKind::kFree3Dof ? 4 : kind == RecordKind::kFree6Dof ? 9 : 0;
+  if (record.empty() || record[0] != static_cast<double>(kind) || (kind == RecordKind::kHeld && record.size() != 1) ||
+      record.size() < 1 + loads)
+    throw std::invalid_argument(
+        "its motion record is not of this case's moth (held fixed or prescribed, free in 3DoF, free in 6DoF)");
+  const std::vector<double> flight(record.begin() + 1 + static_cast<std::ptrdiff_t>(loads), record.end());
+  solver_.state() = std::move(state);
+  const double* l = record.data() + 1;
+  if (flight_) {
+    placement_loads_.force_in_lab_N = Eigen::Vector2d(l[0], l[1]);
+    placement_loads_.wing_moment_Nm = l[2];
+    placement_loads_.body_moment_Nm = l[3];
+    flight_->Restore(flight);
+    if (flight_->time_s() != solver_.time_s())
+      throw std::invalid_argument("its flight record and its flow field are of different steps");
+    placement_ = PlacementOf(flight_->state(), flight_->Evaluate(placement_loads_).derivative);
+  } else if (flight6_) {
+    placement_loads6_.force_in_lab_N = Eigen::Vector3d(l[0], l[1], l[2]);
+    placement_loads6_.body_moment_in_lab_Nm = Eigen::Vector3d(l[3], l[4], l[5]);
+    placement_loads6_.wing_moment_in_lab_Nm = Eigen::Vector3d(l[6], l[7], l[8]);
+    flight6_->Restore(flight);
+    if (flight6_->time_s() != solver_.time_s())
+      throw std::invalid_argument("its flight record and its flow field are of different steps");
+    placement_ = SixDofMothPlacement(flight6_->state(), flight6_->Evaluate(placement_loads6_).derivative);
+  } else {
+    placement_ = PrescribedPlacement(model_, setup_, solver_.time_s());
+  }
+  // No fresh points: the field already holds them, as the interrupted run had filled them.
+  const PlacementStats placement = bodies_->Place(MothPartMotions(model_, placement_, solver_.time_s()), nullptr);
+  MothStepRecord r = Measure(StepStats{}, placement);
+  loads_ = r.loads;
+  loads6_ = r.loads6;
+  return r;
 }
 
 MothStepRecord MothFlow::Measure(const StepStats& flow, const PlacementStats& placement) {

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "sim/cfd/moth_case.h"
 #include "sim/cfd/moving_body.h"
@@ -60,6 +61,16 @@ class MothFlow {
   StepStats Start();
   MothStepRecord Step();
 
+  // What a checkpoint needs beyond the flow field (checkpoint.h) to continue bit for bit: the
+  // kind of motion, and for a free moth the loads its current placement was derived from and the
+  // flight's record (CoupledMothFlight::Record).
+  std::vector<double> MotionRecord() const;
+  // Instead of Start: continues from STATE (a checkpoint's field at step n) and RECORD (MotionRecord
+  // at that step). Places the moth at tⁿ as the interrupted run had placed it and measures the
+  // loads again; the next Step is then the uninterrupted run's next step, bit for bit. Throws
+  // std::invalid_argument when RECORD is not of this case's kind of motion.
+  MothStepRecord Resume(FlowState state, const std::vector<double>& record);
+
   FlowSolver& solver() { return solver_; }
   const FlowSolver& solver() const { return solver_; }
   const MovingGhostCells& bodies() const { return *bodies_; }
@@ -79,6 +90,9 @@ class MothFlow {
   MothPlacement placement_;
   HingeLoads loads_;
   SixDofLoads loads6_;
+  // The loads the free moth's last step was taken under (its placement's accelerations).
+  HingeLoads placement_loads_;
+  SixDofLoads placement_loads6_;
 };
 
 }  // namespace hoverlab::cfd

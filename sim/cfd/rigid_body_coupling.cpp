@@ -1,5 +1,8 @@
 #include "sim/cfd/rigid_body_coupling.h"
 
+#include <cmath>
+#include <stdexcept>
+
 #include "sim/flight/closed_loop.h"
 
 namespace hoverlab::cfd {
@@ -13,6 +16,34 @@ double NeurosensoryHingeTorque(const ReducedModel& model, const NeurosensoryGain
   const double delayed_rate = history.Lookup(gains.t_C_s, ahead_s, angle, rate).rate;
   const double delayed_angle = history.Lookup(gains.t_V_s, ahead_s, angle, rate).value;
   return model.trim_hinge_torque_Nm + NeurosensoryTorque(gains, delayed_rate, delayed_angle, model.stroke_plane0_rad);
+}
+
+// A flight's record: the state vector, the step count, the number of delay nodes, then their
+// values and their slopes.
+template <typename State>
+std::vector<double> FlightRecord(const State& state, long steps, const DelayBuffer<double>& history) {
+  std::vector<double> out(state.data(), state.data() + state.size());
+  out.push_back(static_cast<double>(steps));
+  out.push_back(static_cast<double>(history.size()));
+  out.insert(out.end(), history.values().begin(), history.values().end());
+  out.insert(out.end(), history.rates().begin(), history.rates().end());
+  return out;
+}
+
+template <typename State>
+void RestoreFlight(const std::vector<double>& record, State* state, long* steps, DelayBuffer<double>* history) {
+  const std::size_t n = static_cast<std::size_t>(state->size());
+  auto whole = [](double v) { return v >= 0 && v == std::floor(v) && v < 1e15; };
+  if (record.size() < n + 2 || !whole(record[n]) || !whole(record[n + 1]))
+    throw std::invalid_argument("the flight record does not hold this moth's state");
+  const auto nodes = static_cast<std::size_t>(record[n + 1]);
+  if (nodes < 1 || record.size() != n + 2 + 2 * nodes)
+    throw std::invalid_argument("the flight record's delay history has the wrong length");
+  for (std::size_t i = 0; i < n; ++i) (*state)[static_cast<Eigen::Index>(i)] = record[i];
+  *steps = static_cast<long>(record[n]);
+  *history = DelayBuffer<double>(history->step_s());
+  history->Reserve(static_cast<int>(nodes));
+  for (std::size_t k = 0; k < nodes; ++k) history->Push(record[n + 2 + k], record[n + 2 + nodes + k]);
 }
 
 }  // namespace
@@ -123,6 +154,12 @@ void CoupledMothFlight::Step(const HingeLoads& loads) {
   history_.Push(state_[kStrokePlane], state_[kStrokePlaneRate]);
 }
 
+std::vector<double> CoupledMothFlight::Record() const { return FlightRecord(state_, steps_, history_); }
+
+void CoupledMothFlight::Restore(const std::vector<double>& record) {
+  RestoreFlight(record, &state_, &steps_, &history_);
+}
+
 CoupledMothFlight6Dof::CoupledMothFlight6Dof(const SixDofMothModel& model, const ControllerSettings& controller,
                                              double initial_tilt_rad, const Eigen::Vector3d& hinge_m, double dt_s)
     : model_(model),
@@ -159,6 +196,12 @@ void CoupledMothFlight6Dof::Step(const SixDofLoads& loads) {
   ++steps_;
   const StrokePlanePitch beta = StrokePlanePitchOf(state_);
   history_.Push(beta.angle_rad, beta.rate_rad_s);
+}
+
+std::vector<double> CoupledMothFlight6Dof::Record() const { return FlightRecord(state_, steps_, history_); }
+
+void CoupledMothFlight6Dof::Restore(const std::vector<double>& record) {
+  RestoreFlight(record, &state_, &steps_, &history_);
 }
 
 }  // namespace hoverlab::cfd

@@ -30,6 +30,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <vector>
 
 #include "sim/cfd/rigid_motion.h"
 #include "sim/cfd/six_dof_dynamics.h"
@@ -92,6 +93,12 @@ class CoupledMothFlight {
   void Step(const HingeLoads& loads);
   const FlightState<double>& state() const { return state_; }
   double time_s() const { return static_cast<double>(steps_) * dt_s_; }
+  // Everything a restart needs (checkpoint.h): the state vector, the step count and the delay
+  // history, as doubles. Restore takes what Record gave at the same settings; it throws
+  // std::invalid_argument when the record's layout does not fit.
+  std::vector<double> Record() const;
+  void Restore(const std::vector<double>& record);
+
   // The dynamics at the current state under LOADS: accelerations, and the hinge torque
   // (true_hinge_torque adds M_b back, see above).
   FlightDynamics<double> Evaluate(const HingeLoads& loads) const { return Evaluate(state_, loads, 0.0); }
@@ -125,6 +132,12 @@ class CoupledMothFlight6Dof {
   const SixDofState& state() const { return state_; }
   const SixDofMothModel& model() const { return model_; }
   double time_s() const { return static_cast<double>(steps_) * dt_s_; }
+  // Everything a restart needs (checkpoint.h): the state vector, the step count and the delay
+  // history, as doubles. Restore takes what Record gave at the same settings; it throws
+  // std::invalid_argument when the record's layout does not fit.
+  std::vector<double> Record() const;
+  void Restore(const std::vector<double>& record);
+
   SixDofDynamics Evaluate(const SixDofLoads& loads) const { return Evaluate(state_, loads, 0.0); }
   // T_C = T_h − T_wb*.
   double ControlTorque(const SixDofDynamics& dynamics) const {

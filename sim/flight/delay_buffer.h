@@ -43,6 +43,9 @@ class DelayBuffer {
   }
   int size() const { return static_cast<int>(values_.size()); }
   double step_s() const { return step_s_; }
+  // The nodes' values and slopes, oldest first (a checkpoint stores them and pushes them back).
+  const std::vector<T>& values() const { return values_; }
+  const std::vector<T>& rates() const { return rates_; }
 
   // The value and rate at t_n + ahead_s − delay_s, t_n the newest node's time, where the running
   // stage at t_n + ahead_s (ahead_s ≥ 0) has VALUE_AHEAD and RATE_AHEAD.

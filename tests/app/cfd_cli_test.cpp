@@ -1,6 +1,7 @@
 // hoverlab cfd as a user runs it: outputs, a restart that reproduces the uninterrupted run bit for
 // bit, a diverging run that stops cleanly with its last checkpoint, bad input refused, and a tiny
-// free moth (tests/data/moth_tiny_case.json) with its force rows, cycle means and strict keys.
+// free moth (tests/data/moth_tiny_case.json) with its force rows, cycle means, strict keys and
+// restarts (longitudinal, 6DoF and held fixed).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -199,6 +200,102 @@ TEST(CfdCliTest, ASixDofMothAddsItsLateralStatesAfterTheLongitudinalColumns) {
   EXPECT_LT(summary["largest_abs_body_roll_deg"].get<double>(), 0.5);
   const auto effective = nlohmann::json::parse(testing::ReadText(dir.File("out6/case.json")));
   EXPECT_EQ(effective["moth"]["dof"], 6);
+}
+
+// The tiny moth's text with "dof": 6, a fixed body (no controller, no tilt), or no moth at all
+// (the same grid and time step with fluid only).
+std::string TinyMothCaseAs(const std::string& kind) {
+  std::string text = TinyMothCase();
+  if (kind == "none") {
+    const std::size_t from = text.find(",\n  \"moth\"");
+    text.erase(from, text.rfind('}') - from);
+  } else if (kind == "free6") {
+    text.insert(text.find("\"motion\": \"free\","), "\"dof\": 6, ");
+  } else if (kind == "fixed") {
+    text.replace(text.find("\"free\""), std::strlen("\"free\""), "\"fixed\"");
+    const std::size_t from = text.find("\"controller\""), to = text.find("\"mesh\"");
+    text.erase(from, to - from);
+  }
+  return text;
+}
+
+// A moving moth restarted from a checkpoint continues bit for bit: the final state and the forces
+// after the restart are those of the uninterrupted run, for the free moth in 3DoF (its delay
+// history restored), in 6DoF, and held fixed. The 3DoF run is interrupted at step 50 and goes on
+// to 160, so that the cycle mean of wingbeat 2 (steps 81–160) is the same number in both
+// summaries; the others stop at 60, interrupted at 30 (about 2 s a run of 100 steps).
+TEST(CfdCliTest, AMovingMothRestartedFromItsCheckpointContinuesBitForBit) {
+  struct Run {
+    std::string kind;
+    long interrupted, end;
+  };
+  for (const Run& run : {Run{"free3", 50, 160}, Run{"free6", 30, 60}, Run{"fixed", 30, 60}}) {
+    SCOPED_TRACE(run.kind);
+    TempDir dir;
+    const std::string c = dir.Write("moth.json", TinyMothCaseAs(run.kind));
+    const std::string end = " --steps " + std::to_string(run.end);
+    const auto full = testing::RunHoverlab("cfd --case " + c + " --out " + dir.File("full") + end);
+    ASSERT_EQ(full.status, 0) << full.output;
+    const auto first = testing::RunHoverlab("cfd --case " + c + " --out " + dir.File("first") + " --steps " +
+                                            std::to_string(run.interrupted));
+    ASSERT_EQ(first.status, 0) << first.output;
+    EXPECT_EQ(CheckpointStep(dir.File("first/checkpoint.bin")), run.interrupted);
+    const auto second = testing::RunHoverlab("cfd --case " + c + " --out " + dir.File("second") + end +
+                                             " --restart " + dir.File("first/checkpoint.bin"));
+    ASSERT_EQ(second.status, 0) << second.output;
+    EXPECT_NE(second.output.find("steps " + std::to_string(run.interrupted) + ".." + std::to_string(run.end)),
+              std::string::npos)
+        << second.output;
+    const std::string a = ReadBytes(dir.File("full/checkpoint.bin")), b = ReadBytes(dir.File("second/checkpoint.bin"));
+    ASSERT_GT(a.size(), 100000u);
+    EXPECT_TRUE(a == b) << "restarted state differs from the uninterrupted one";
+    const CsvTable f = ReadCsv(dir.File("full/forces.csv")), s = ReadCsv(dir.File("second/forces.csv"));
+    const auto after = static_cast<std::size_t>(run.end - run.interrupted);
+    ASSERT_EQ(f.rows.size(), static_cast<std::size_t>(run.end));
+    ASSERT_EQ(s.rows.size(), after);
+    ASSERT_EQ(s.header, f.header);
+    int differing = 0;
+    for (std::size_t r = 0; r < after; ++r)
+      for (std::size_t col = 0; col < f.columns(); ++col)
+        differing += s.rows[r][col] != f.rows[r + static_cast<std::size_t>(run.interrupted)][col];
+    EXPECT_EQ(differing, 0);
+    const auto fs = nlohmann::json::parse(testing::ReadText(dir.File("full/summary.json")));
+    const auto ss = nlohmann::json::parse(testing::ReadText(dir.File("second/summary.json")));
+    EXPECT_EQ(ss["first_step"], run.interrupted);
+    if (run.end == 160) {
+      EXPECT_EQ(fs["wingbeats_completed"], 2);
+      EXPECT_EQ(ss["wingbeats_completed"], 1);
+      EXPECT_EQ(ss["last_wingbeat_mean_Fz_over_weight"], fs["last_wingbeat_mean_Fz_over_weight"]);
+      EXPECT_EQ(ss["mean_Fz_over_weight_after_first_wingbeat"], fs["mean_Fz_over_weight_after_first_wingbeat"]);
+    } else {
+      EXPECT_EQ(ss["wingbeats_completed"], 0);
+    }
+  }
+}
+
+// A checkpoint of another kind of case on the same grid is refused, naming the checkpoint, with
+// status 2 and no output: the fluid-only case's for the moth, the moth's for the fluid-only case,
+// the 3DoF moth's for the 6DoF moth.
+TEST(CfdCliTest, ACheckpointOfAnotherKindOfCaseIsRefusedNamingIt) {
+  TempDir dir;
+  const std::string moth3 = dir.Write("moth3.json", TinyMothCaseAs("free3"));
+  const std::string moth6 = dir.Write("moth6.json", TinyMothCaseAs("free6"));
+  const std::string cavity = dir.Write("fluid.json", TinyMothCaseAs("none"));
+  ASSERT_EQ(testing::RunHoverlab("cfd --case " + moth3 + " --out " + dir.File("m") + " --steps 2").status, 0);
+  ASSERT_EQ(testing::RunHoverlab("cfd --case " + cavity + " --out " + dir.File("c") + " --steps 2").status, 0);
+  struct Refusal {
+    std::string case_path, checkpoint, says;
+  };
+  for (const Refusal& r : {Refusal{moth3, dir.File("c/checkpoint.bin"), "without a moving moth"},
+                           Refusal{cavity, dir.File("m/checkpoint.bin"), "with a moving moth"},
+                           Refusal{moth6, dir.File("m/checkpoint.bin"), "not a checkpoint of this case"}}) {
+    const auto run = testing::RunHoverlab("cfd --case " + r.case_path + " --out " + dir.File("refused") +
+                                          " --restart " + r.checkpoint);
+    EXPECT_EQ(run.status, 2) << run.output;
+    EXPECT_NE(run.output.find(r.checkpoint + ": "), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find(r.says), std::string::npos) << run.output;
+    EXPECT_FALSE(std::filesystem::exists(dir.File("refused")));
+  }
 }
 
 TEST(CfdCliTest, AMothCaseWithAnUnknownKeyExitsWith2NamingIt) {
