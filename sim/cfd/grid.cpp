@@ -41,16 +41,23 @@ Axis::Axis(const AxisSpec& spec, const std::string& name) : n_(spec.cells), peri
   face_.resize(n_ + 1);
   const Stretching& s = spec.stretching;
   switch (s.type) {
+    // Both spacings are symmetric about the middle: each face is placed from its nearer end, so
+    // that an axis with min_m = −max_m has faces that are exact negatives of each other (a grid
+    // mirror-symmetric to the bit, not to round-off, for mirror-symmetric flows).
     case Stretching::Type::kUniform:
-      for (int i = 0; i <= n_; ++i) face_[i] = spec.min_m + length * i / n_;
+      for (int i = 0; i <= n_; ++i)
+        face_[i] = 2 * i <= n_ ? spec.min_m + length * i / n_ : spec.max_m - length * (n_ - i) / n_;
       break;
-    case Stretching::Type::kTanh:
+    case Stretching::Type::kTanh: {
       if (!(s.beta > 0)) throw InputError(name + ".stretching.beta: expected a positive number");
-      for (int i = 0; i <= n_; ++i) {
+      // The distance of face i from min_m (of face n − i from max_m).
+      const auto from_end = [&](int i) {
         const double t = static_cast<double>(i) / n_;
-        face_[i] = spec.min_m + length * 0.5 * (1 + std::tanh(s.beta * (2 * t - 1)) / std::tanh(s.beta));
-      }
+        return length * 0.5 * (1 + std::tanh(s.beta * (2 * t - 1)) / std::tanh(s.beta));
+      };
+      for (int i = 0; i <= n_; ++i) face_[i] = 2 * i <= n_ ? spec.min_m + from_end(i) : spec.max_m - from_end(n_ - i);
       break;
+    }
     case Stretching::Type::kFocused: {
       if (!(s.fine_min_m >= spec.min_m && s.fine_max_m <= spec.max_m && s.fine_max_m > s.fine_min_m))
         throw InputError(name + ".stretching: the fine band must lie inside [min_m, max_m]");

@@ -25,6 +25,18 @@ ImagePointRow FreshRow(std::ptrdiff_t index, const std::ptrdiff_t nodes[8], cons
   return r;
 }
 
+ImagePointRow MeanRow(const ImagePointRow* rows, int count) {
+  assert(count >= 1 && count <= kMaxTies);
+  ImagePointRow r;
+  r.index = rows[0].index;
+  for (int t = 0; t < count; ++t) {
+    assert(rows[t].index == r.index);
+    for (int m = 0; m < 8; ++m) r.nodes[8 * t + m] = rows[t].nodes[m], r.coef[8 * t + m] = rows[t].coef[m] / count;
+    r.rhs += rows[t].rhs / count;
+  }
+  return r;
+}
+
 ImagePointSystem::ImagePointSystem(std::vector<ImagePointRow> rows) {
   std::sort(rows.begin(), rows.end(), [](const ImagePointRow& a, const ImagePointRow& b) { return a.index < b.index; });
   const std::size_t n = rows.size();
@@ -38,7 +50,7 @@ ImagePointSystem::ImagePointSystem(std::vector<ImagePointRow> rows) {
   for (std::size_t i = 0; i < n; ++i) {
     const ImagePointRow& r = rows[i];
     rhs_[i] = r.rhs;
-    for (int m = 0; m < 8; ++m) {
+    for (int m = 0; m < ImagePointRow::kMaxNodes; ++m) {
       if (r.coef[m] == 0) continue;
       if (r.nodes[m] == r.index) {
         diag_[i] += r.coef[m];

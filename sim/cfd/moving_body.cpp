@@ -1,6 +1,7 @@
 #include "sim/cfd/moving_body.h"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -66,16 +67,16 @@ void MovingGhostCells::PointBox::Grow(int points, const int n[3]) {
 
 MovingGhostCells::MovingGhostCells(const Grid& grid, std::vector<TriangleMesh> parts)
     : grid_(grid), parts_(std::move(parts)) {
-  assert(parts_.size() < 127);
+  assert(parts_.size() <= 32);  // the bits of Location::inside
   for (const TriangleMesh& m : parts_) trees_.emplace_back(m);
   surfaces_in_lab_ = parts_;
   motions_.assign(parts_.size(), RigidMotion{});
   for (int c = 0; c < 3; ++c) {
-    Location loc{LocationGrid(grid, c), {}, {}, {}, {}, {}, {}, {}, {}};
+    Location loc{LocationGrid(grid, c), {}, {}, {}, {}, 0, {}, {}, {}};
     const Shape shape(loc.points);
     const std::size_t size = static_cast<std::size_t>(shape.s2) * (shape.n[2] + 2);
     loc.solid.assign(size, 0);
-    loc.owner.assign(size, -1);
+    loc.inside.assign(size, 0);
     location_.push_back(std::move(loc));
   }
 }
@@ -93,6 +94,35 @@ PlacementStats MovingGhostCells::Place(const std::vector<RigidMotion>& motions, 
   return stats;
 }
 
+MovingGhostCells::Intercepts MovingGhostCells::NearestParts(const Eigen::Vector3d& x, std::uint32_t mask, double h) const {
+  const double tolerance = kTieTolerance * h;
+  Intercepts out;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (int part = 0; part < part_count(); ++part) {
+    if (!(mask >> part & 1u)) continue;
+    const RigidMotion& m = motions_[part];
+    NearestPoint at[kMaxTies];
+    const int found = trees_[part].NearestAll(m.ToPart(x), tolerance, at, kMaxTies);
+    if (found == 0 || at[0].distance_m > nearest + tolerance) continue;
+    if (at[0].distance_m < nearest) {
+      // Nearer than the points so far: keep those of them still within the tolerance.
+      nearest = at[0].distance_m;
+      int kept = 0;
+      for (int t = 0; t < out.count; ++t)
+        if (out.at[t].distance_m <= nearest + tolerance) out.part[kept] = out.part[t], out.at[kept++] = out.at[t];
+      out.count = kept;
+    }
+    for (int t = 0; t < found && out.count < kMaxTies; ++t) {
+      out.part[out.count] = part;
+      out.at[out.count] = at[t];
+      out.at[out.count].point = m.ToLab(at[t].point);
+      out.at[out.count].normal = m.rotation * at[t].normal;
+      ++out.count;
+    }
+  }
+  return out;
+}
+
 void MovingGhostCells::PlaceLocation(int c, FlowState* state, PlacementStats* stats) {
   Location& loc = location_[c];
   const LocationGrid& g = loc.points;
@@ -101,13 +131,13 @@ void MovingGhostCells::PlaceLocation(int c, FlowState* state, PlacementStats* st
   // can be solid, fresh or dead; everything outside is fluid and stays so.
   for (int k = loc.box.lo[2]; k < loc.box.hi[2]; ++k)
     for (int j = loc.box.lo[1]; j < loc.box.hi[1]; ++j) {
-      std::int8_t* row = &loc.owner[shape.Index(0, j, k)];
-      std::fill(row + loc.box.lo[0], row + loc.box.hi[0], -1);
+      std::uint32_t* row = &loc.inside[shape.Index(0, j, k)];
+      std::fill(row + loc.box.lo[0], row + loc.box.hi[0], 0u);
     }
   PointBox now;
-  for (int part = static_cast<int>(parts_.size()) - 1; part >= 0; --part)
+  for (int part = 0; part < part_count(); ++part)
     for (const std::ptrdiff_t p : InsidePoints(g, surfaces_in_lab_[part])) {
-      loc.owner[p] = static_cast<std::int8_t>(part);  // the lowest-numbered part wins
+      loc.inside[p] |= 1u << part;
       now.Add(static_cast<int>(p % shape.s1) - 1, static_cast<int>((p % shape.s2) / shape.s1) - 1,
               static_cast<int>(p / shape.s2) - 1);
     }
@@ -117,12 +147,6 @@ void MovingGhostCells::PlaceLocation(int c, FlowState* state, PlacementStats* st
   visit.Grow(1, shape.n);
   loc.box = now;
 
-  auto nearest_in = [&](int part, const Eigen::Vector3d& x) {
-    const RigidMotion& m = motions_[part];
-    NearestPoint q = trees_[part].Nearest(m.ToPart(x));
-    q.point = m.ToLab(q.point);
-    return q;
-  };
   auto stencil = [&](const Eigen::Vector3d& x, std::ptrdiff_t* nodes, double* weights) {
     const Stencil s = TrilinearStencil(g, x);
     for (int m = 0; m < 8; ++m) {
@@ -130,40 +154,38 @@ void MovingGhostCells::PlaceLocation(int c, FlowState* state, PlacementStats* st
       weights[m] = s.weight[m];
     }
   };
+  const std::uint32_t all_parts = part_count() == 32 ? ~0u : (1u << part_count()) - 1;
 
   // The planes of the box in parallel, each into its own lists, joined in plane order (the
-  // order of a serial sweep, which the fixed-point sweeps below and ImposeVelocity follow).
+  // order of a serial sweep, which ImposeVelocity's deep points follow).
   const int planes = visit.empty() ? 0 : visit.hi[2] - visit.lo[2];
   std::vector<PlaneLists> lists(planes);
 #pragma omp parallel for schedule(dynamic, 1) if (planes > 1)
   for (int plane = 0; plane < planes; ++plane) {
     PlaneLists& out = lists[plane];
     const int k = visit.lo[2] + plane;
+    ImagePointRow tied[kMaxTies];
+    std::ptrdiff_t nodes[8];
+    double weights[8];
     for (int j = visit.lo[1]; j < visit.hi[1]; ++j)
       for (int i = visit.lo[0]; i < visit.hi[0]; ++i) {
         const std::ptrdiff_t p = shape.Index(i, j, k);
         const int idx[3] = {i, j, k};
         const bool was_solid = loc.solid[p] != 0;  // solid is still that of the last placement
-        if (loc.owner[p] < 0) {
-          if (!was_solid || state == nullptr) continue;
-          const Eigen::Vector3d x = g.Point(i, j, k);
+        const std::uint32_t inside = loc.inside[p];
+        if (inside == 0 && (!was_solid || state == nullptr)) continue;
+        const Eigen::Vector3d x = g.Point(i, j, k);
+        if (inside == 0) {
           // Fresh: on the normal from the nearest surface point of any part.
-          NearestPoint best;
-          best.distance_m = std::numeric_limits<double>::infinity();
-          int best_part = 0;
-          for (int part = 0; part < part_count(); ++part) {
-            const NearestPoint q = nearest_in(part, x);
-            if (q.distance_m < best.distance_m) best = q, best_part = part;
-          }
-          const RigidMotion& m = motions_[best_part];
-          const Eigen::Vector3d n = m.rotation * trees_[best_part].Normal(best.triangle);
           const double h = LocalSpacing(g, idx);
-          Fresh f;
-          f.index = p;
-          f.wall_velocity = m.PointVelocity(best.point)[c];
-          f.lambda = best.distance_m / (best.distance_m + h);
-          stencil(best.point + (best.distance_m + h) * n, f.nodes, f.weights);
-          out.fresh.push_back(f);
+          const Intercepts bi = NearestParts(x, all_parts, h);
+          for (int t = 0; t < bi.count; ++t) {
+            const RigidMotion& m = motions_[bi.part[t]];
+            const NearestPoint& q = bi.at[t];
+            stencil(q.point + (q.distance_m + h) * q.normal, nodes, weights);
+            tied[t] = FreshRow(p, nodes, weights, m.PointVelocity(q.point)[c], q.distance_m / (q.distance_m + h));
+          }
+          out.fresh.push_back(MeanRow(tied, bi.count));
           continue;
         }
         if (!was_solid) ++out.dead;
@@ -173,34 +195,40 @@ void MovingGhostCells::PlaceLocation(int c, FlowState* state, PlacementStats* st
           for (int side = -1; side <= 1 && !ghost; side += 2) {
             const int q = idx[d] + side;
             if (q < 0 || q >= g.n(d)) continue;
-            ghost = loc.owner[p + side * shape.Stride(d)] < 0;
+            ghost = loc.inside[p + side * shape.Stride(d)] == 0;
           }
-        const Eigen::Vector3d x = g.Point(i, j, k);
-        const RigidMotion& m = motions_[loc.owner[p]];
+        const bool one_part = (inside & (inside - 1)) == 0;
         if (!ghost) {
+          double velocity = 0;
+          if (one_part) {
+            velocity = motions_[std::countr_zero(inside)].PointVelocity(x)[c];
+          } else {
+            const Intercepts owners = NearestParts(x, inside, LocalSpacing(g, idx));
+            for (int t = 0; t < owners.count; ++t) velocity += motions_[owners.part[t]].PointVelocity(x)[c] / owners.count;
+          }
           out.deep.push_back(p);
-          out.deep_velocity.push_back(m.PointVelocity(x)[c]);
+          out.deep_velocity.push_back(velocity);
           continue;
         }
-        const NearestPoint bi = nearest_in(loc.owner[p], x);
-        Ghost gh;
-        gh.index = p;
-        gh.wall_velocity = m.PointVelocity(bi.point)[c];
-        stencil(2 * bi.point - x, gh.nodes, gh.weights);
-        out.ghosts.push_back(gh);
+        const Intercepts bi = NearestParts(x, inside, LocalSpacing(g, idx));
+        for (int t = 0; t < bi.count; ++t) {
+          const NearestPoint& q = bi.at[t];
+          stencil(2 * q.point - x, nodes, weights);
+          tied[t] = GhostRow(p, nodes, weights, motions_[bi.part[t]].PointVelocity(q.point)[c]);
+        }
+        out.ghosts.push_back(MeanRow(tied, bi.count));
       }
   }
   loc.deep.clear();
   loc.deep_velocity.clear();
-  loc.ghosts.clear();
   loc.fresh.clear();
-  std::vector<Fresh> fresh;
+  std::vector<ImagePointRow> ghosts, fresh;
   for (const PlaneLists& l : lists) {
     loc.deep.insert(loc.deep.end(), l.deep.begin(), l.deep.end());
     loc.deep_velocity.insert(loc.deep_velocity.end(), l.deep_velocity.begin(), l.deep_velocity.end());
-    loc.ghosts.insert(loc.ghosts.end(), l.ghosts.begin(), l.ghosts.end());
+    ghosts.insert(ghosts.end(), l.ghosts.begin(), l.ghosts.end());
     fresh.insert(fresh.end(), l.fresh.begin(), l.fresh.end());
-    for (const Fresh& f : l.fresh) loc.fresh.push_back(f.index);
+    for (const ImagePointRow& f : l.fresh) loc.fresh.push_back(f.index);
     stats->solid += l.solid;
     stats->dead += l.dead;
   }
@@ -208,18 +236,15 @@ void MovingGhostCells::PlaceLocation(int c, FlowState* state, PlacementStats* st
     for (int j = visit.lo[1]; j < visit.hi[1]; ++j)
       for (int i = visit.lo[0]; i < visit.hi[0]; ++i) {
         const std::ptrdiff_t p = shape.Index(i, j, visit.lo[2] + plane);
-        loc.solid[p] = loc.owner[p] >= 0;
+        loc.solid[p] = loc.inside[p] != 0;
       }
-  std::vector<ImagePointRow> rows;
-  for (const Ghost& gh : loc.ghosts) rows.push_back(GhostRow(gh.index, gh.nodes, gh.weights, gh.wall_velocity));
-  loc.ghost_system = ImagePointSystem(std::move(rows));
-  stats->ghosts += static_cast<long>(loc.ghosts.size());
+  loc.ghost_count = static_cast<long>(ghosts.size());
+  loc.ghost_system = ImagePointSystem(std::move(ghosts));
+  stats->ghosts += loc.ghost_count;
   stats->fresh += static_cast<long>(fresh.size());
   if (state == nullptr || fresh.empty()) return;
   // u_F = u_w + λ (u_P − u_w), other fresh points in the stencil unknowns of the same system.
-  std::vector<ImagePointRow> fresh_rows;
-  for (const Fresh& f : fresh) fresh_rows.push_back(FreshRow(f.index, f.nodes, f.weights, f.wall_velocity, f.lambda));
-  ImagePointSystem(std::move(fresh_rows)).Solve(state->vel[c].data());
+  ImagePointSystem(std::move(fresh)).Solve(state->vel[c].data());
 }
 
 void MovingGhostCells::AdjustHistory(const Array3 explicit_now[3], Array3 explicit_prev[3]) const {

@@ -5,7 +5,8 @@
 // some part with a fluid neighbour along an axis is a ghost point GP. Its body intercept BI is the
 // nearest point of the surface of the part it is in (triangle_bvh.h), the image point IP = 2 BI − GP
 // lies in the fluid, and the ghost value makes the linear profile through GP and IP meet the wall
-// velocity at BI:
+// velocity at BI (a point inside several parts, as where the wing roots overlap the body and each
+// other, belongs to the part whose surface is nearest; see the ties below):
 //   u_GP = 2 u_wall(BI) − u_IP,   u_wall(x) = v_o + ω × (x − o) of that part at tⁿ⁺¹,
 // with u_IP trilinear in the eight points around IP (ghost neighbours unknowns of one small linear
 // system, image_point_system.h, solved to its tolerance; points deeper inside a part holding that
@@ -21,6 +22,12 @@
 //   dropped (one forward-Euler step there, immersed_boundary.h);
 // - dead point (fluid at tⁿ, inside at tⁿ⁺¹): it simply becomes a ghost or solid point whose value
 //   is imposed; its history is never read again.
+// Ties: a point with two or more nearest surface points (equally far to kTieTolerance of the
+// spacing; on the mirror plane the mirror images of one, on the two wings or on the body) takes
+// the mean of their equations (image_point_system.h: MeanRow; a deep point inside several parts
+// the mean of the nearest parts' rigid velocities), so mirror-image geometry gives mirror-image
+// equations whatever the order of the parts and their triangles (the v velocity of a ghost on the
+// mirror plane comes out 0, not one side's).
 // A part moves less than a cell per step (CFL < 1), so no point jumps from deep inside to the fluid.
 // Placement visits only the points in the bounding box of the parts now and of the solid points
 // of the last placement (a point outside both is fluid and stays so), plane by plane in parallel;
@@ -41,6 +48,12 @@
 #include "sim/model/mesh.h"
 
 namespace hoverlab::cfd {
+
+// Two surface points are equally near a point when their distances differ by at most this
+// fraction of the local spacing: far below any difference of geometry the grid can resolve, far
+// above the round-off of the distances (~1e-16 of them; mirror-image parts placed by mirror-image
+// motions give distances equal or a few ulps apart).
+inline constexpr double kTieTolerance = 1e-9;
 
 // Point counts of one placement, summed over the three velocity components.
 struct PlacementStats {
@@ -68,23 +81,18 @@ class MovingGhostCells : public ImmersedBoundary {
   std::vector<std::uint8_t> CellSolidFlags() const;
   // Solid flags of velocity component C's points, indexed like its Array3.
   const std::vector<std::uint8_t>& solid(int c) const { return location_[c].solid; }
-  long ghost_count(int c) const { return static_cast<long>(location_[c].ghosts.size()); }
+  long ghost_count(int c) const { return location_[c].ghost_count; }
   // The ghost equations of velocity component C at the current placement (for checks).
   const ImagePointSystem& ghost_system(int c) const { return location_[c].ghost_system; }
 
  private:
-  struct Ghost {
-    std::ptrdiff_t index = 0;
-    double wall_velocity = 0;  // component c of u_wall(BI)
-    std::ptrdiff_t nodes[8] = {};
-    double weights[8] = {};
-  };
-  struct Fresh {
-    std::ptrdiff_t index = 0;
-    double wall_velocity = 0;
-    double lambda = 0;  // d/(d + h)
-    std::ptrdiff_t nodes[8] = {};
-    double weights[8] = {};
+  // The nearest surface points to a point among some parts' surfaces: the nearest and every other
+  // within kTieTolerance of it (distinct points), by part and then as TriangleBvh::NearestAll
+  // orders them (at most kMaxTies).
+  struct Intercepts {
+    int count = 0;
+    int part[kMaxTies] = {};
+    NearestPoint at[kMaxTies];  // in the lab
   };
   // Points [lo, hi) along each axis; empty until a point is added.
   struct PointBox {
@@ -100,22 +108,23 @@ class MovingGhostCells : public ImmersedBoundary {
   struct PlaneLists {
     std::vector<std::ptrdiff_t> deep;
     std::vector<double> deep_velocity;
-    std::vector<Ghost> ghosts;
-    std::vector<Fresh> fresh;
+    std::vector<ImagePointRow> ghosts, fresh;
     long solid = 0, dead = 0;
   };
   struct Location {
     LocationGrid points;
-    std::vector<std::uint8_t> solid;   // 1 inside some part
-    std::vector<std::int8_t> owner;    // the part a solid point belongs to (first containing it), −1 fluid
-    std::vector<std::ptrdiff_t> deep;  // solid points that are not ghosts
+    std::vector<std::uint8_t> solid;    // 1 inside some part
+    std::vector<std::uint32_t> inside;  // bit k: inside part k (0: fluid)
+    std::vector<std::ptrdiff_t> deep;   // solid points that are not ghosts
     std::vector<double> deep_velocity;
-    std::vector<Ghost> ghosts;
+    long ghost_count = 0;
     std::vector<std::ptrdiff_t> fresh;
     PointBox box;  // of the solid points
     ImagePointSystem ghost_system;  // the ghosts' equations
   };
   void PlaceLocation(int c, FlowState* state, PlacementStats* stats);
+  // Among the parts in MASK, for the point X of local spacing H.
+  Intercepts NearestParts(const Eigen::Vector3d& x, std::uint32_t mask, double h) const;
 
   Grid grid_;
   std::vector<TriangleMesh> parts_;

@@ -6,15 +6,29 @@
 namespace hoverlab::cfd {
 
 std::vector<std::ptrdiff_t> InsidePoints(const LocationGrid& g, const TriangleMesh& mesh) {
-  const int nx = g.n(0), ny = g.n(1), nz = g.n(2);
+  const int nx = g.n(0), ny = g.n(1);
   // Index arithmetic of an Array3 of G's size (one ghost layer on every side).
   const std::ptrdiff_t sy = nx + 2, sz = sy * (ny + 2);
   std::vector<std::ptrdiff_t> inside;
   if (mesh.triangles.empty()) return inside;
-  // Nudged line positions.
-  std::vector<double> ys(ny), zs(nz);
-  for (int j = 0; j < ny; ++j) ys[j] = g.coord[1][j] + 1.2345e-7 * (j + 1 < ny ? g.coord[1][j + 1] - g.coord[1][j] : 1.0);
-  for (int k = 0; k < nz; ++k) zs[k] = g.coord[2][k] + 2.3456e-7 * (k + 1 < nz ? g.coord[2][k + 1] - g.coord[2][k] : 1.0);
+  // Nudged line positions: away from the grid's centre line, by a fraction of the spacing on that
+  // side, so that the lines of a grid symmetric about its centre stay mirror images of each other
+  // (a surface lying exactly on a line is then on the same side of both mirror lines). A line on
+  // the centre itself is nudged upwards; it is its own mirror image, and only a surface lying in
+  // the mirror plane would see the side.
+  const auto nudged = [](const std::vector<double>& coord, double fraction) {
+    const int n = static_cast<int>(coord.size());
+    std::vector<double> out(n);
+    const double centre = n > 0 ? 0.5 * (coord.front() + coord.back()) : 0;
+    for (int j = 0; j < n; ++j) {
+      const bool up = coord[j] >= centre;
+      const int next = up ? j + 1 : j - 1;
+      const double spacing = next >= 0 && next < n ? std::abs(coord[next] - coord[j]) : 1.0;
+      out[j] = coord[j] + (up ? fraction : -fraction) * spacing;
+    }
+    return out;
+  };
+  const std::vector<double> ys = nudged(g.coord[1], 1.2345e-7), zs = nudged(g.coord[2], 2.3456e-7);
   // The lines [j0, j1) × [k0, k1) that the surface's bounding box covers.
   double y_lo = mesh.vertices[mesh.triangles[0][0]].y(), y_hi = y_lo;
   double z_lo = mesh.vertices[mesh.triangles[0][0]].z(), z_hi = z_lo;

@@ -3,7 +3,8 @@
 // point is inside. All points on one x-line share one ray, so the cost is one intersection per
 // (triangle, line its y–z bounding box covers) plus a sort per line; only the lines through the
 // surface's bounding box are visited. Lines are nudged by a tiny irrational fraction of the local
-// spacing so no ray passes exactly through an edge or a vertex.
+// spacing so no ray passes exactly through an edge or a vertex, away from the grid's centre line
+// so that a grid symmetric about its centre keeps mirror-image rays.
 #pragma once
 
 #include <cstddef>

@@ -98,4 +98,76 @@ NearestPoint TriangleBvh::Nearest(const Eigen::Vector3d& x) const {
   return best;
 }
 
+int TriangleBvh::NearestAll(const Eigen::Vector3d& x, double tolerance, NearestPoint* out, int capacity) const {
+  if (nodes_.empty() || capacity <= 0) return 0;
+  // Every triangle whose closest point is within TOLERANCE of the best distance so far.
+  struct Candidate {
+    Eigen::Vector3d point;
+    int triangle;
+    double distance;
+  };
+  constexpr int kCandidates = 64;
+  Candidate found[kCandidates];
+  int count = 0;
+  double best = std::numeric_limits<double>::infinity();
+  int stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (std::sqrt(BoxDistanceSquared(x, node.lo, node.hi)) > best + tolerance) continue;
+    if (node.left < 0) {
+      for (int k = node.first; k < node.first + node.count; ++k) {
+        const int t = order_[k];
+        const Eigen::Vector3d q = ClosestPointOnTriangle(x, a_[t], b_[t], c_[t]);
+        const double d = (q - x).norm();
+        if (d > best + tolerance) continue;
+        if (d < best) {
+          best = d;
+          int kept = 0;
+          for (int m = 0; m < count; ++m)
+            if (found[m].distance <= best + tolerance) found[kept++] = found[m];
+          count = kept;
+        }
+        if (count < kCandidates) found[count++] = {q, t, d};
+      }
+      continue;
+    }
+    const Node& l = nodes_[node.left];
+    const Node& r = nodes_[node.right];
+    const bool left_first = BoxDistanceSquared(x, l.lo, l.hi) <= BoxDistanceSquared(x, r.lo, r.hi);
+    stack[top++] = left_first ? node.right : node.left;
+    stack[top++] = left_first ? node.left : node.right;
+  }
+  // Nearest first, then by coordinates and triangle, so that the result does not depend on the
+  // traversal; then the points that coincide merged, their normals summed.
+  std::sort(found, found + count, [](const Candidate& p, const Candidate& q) {
+    if (p.distance != q.distance) return p.distance < q.distance;
+    for (int d = 0; d < 3; ++d)
+      if (p.point[d] != q.point[d]) return p.point[d] < q.point[d];
+    return p.triangle < q.triangle;
+  });
+  int n = 0;
+  for (int m = 0; m < count; ++m) {
+    int same = -1;
+    for (int o = 0; o < n && same < 0; ++o)
+      if ((out[o].point - found[m].point).norm() <= tolerance) same = o;
+    if (same >= 0) {
+      out[same].normal += normals_[found[m].triangle];
+      continue;
+    }
+    if (n == capacity) continue;
+    out[n].point = found[m].point;
+    out[n].triangle = found[m].triangle;
+    out[n].distance_m = found[m].distance;
+    out[n].normal = normals_[found[m].triangle];
+    ++n;
+  }
+  for (int o = 0; o < n; ++o) {
+    const double norm = out[o].normal.norm();
+    out[o].normal = norm > 0 ? Eigen::Vector3d(out[o].normal / norm) : normals_[out[o].triangle];
+  }
+  return n;
+}
+
 }  // namespace hoverlab::cfd

@@ -16,6 +16,9 @@ struct NearestPoint {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
   int triangle = -1;
   double distance_m = 0;
+  // NearestAll: the unit mean of the outward normals of the triangles that share the point (one
+  // triangle's inside a face; an edge's or a vertex's neighbours there, in no particular order).
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
 };
 
 class TriangleBvh {
@@ -23,6 +26,11 @@ class TriangleBvh {
   TriangleBvh() = default;
   explicit TriangleBvh(const TriangleMesh& mesh);
   NearestPoint Nearest(const Eigen::Vector3d& x) const;
+  // Every surface point as near to X as the nearest to TOLERANCE (m), points closer than TOLERANCE
+  // to each other counted once: on a mirror plane of a mirror-symmetric surface the two mirror
+  // images of the nearest point. Fills up to CAPACITY of OUT, nearest first (then in the order of
+  // their coordinates), and returns how many.
+  int NearestAll(const Eigen::Vector3d& x, double tolerance, NearestPoint* out, int capacity) const;
   // Unit outward normal of triangle T (counter-clockwise seen from outside).
   Eigen::Vector3d Normal(int t) const { return normals_[t]; }
 

@@ -13,6 +13,7 @@
 #include "sim/cfd/ghost_cells.h"
 #include "sim/cfd/moving_body.h"
 #include "tests/cfd/box_shapes.h"
+#include "tests/cfd/mirror_asymmetry.h"
 
 namespace hoverlab::cfd {
 namespace {
@@ -153,19 +154,6 @@ TEST(ImagePointSystemTest, ThinPlateGhostEquationsHoldAfterImposeVelocity) {
     EXPECT_LT(fixed.ghost_system(c).Residual(at_rest.vel[c].data()), 1e-12) << c;
     EXPECT_LT(moving.ghost_system(c).Residual(flapping.vel[c].data()), 1e-12) << c;
   }
-}
-
-// The largest mirror asymmetry in y of a field: u and w even, v odd, over every point.
-double MirrorAsymmetry(const Array3 vel[3]) {
-  double worst = 0;
-  for (int c = 0; c < 3; ++c) {
-    const Array3& a = vel[c];
-    const double sign = c == 1 ? -1 : 1;
-    for (int k = 0; k < a.n(2); ++k)
-      for (int j = 0; j < a.n(1); ++j)
-        for (int i = 0; i < a.n(0); ++i) worst = std::max(worst, std::abs(a(i, j, k) - sign * a(i, a.n(1) - 1 - j, k)));
-  }
-  return worst;
 }
 
 // A plate two cells thick spanning y ∈ [−0.47, 0.47] (its ends off the grid lines, where the ray parity nudges), pitched 25° about y, at rest and pitching about

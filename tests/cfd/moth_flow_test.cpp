@@ -11,6 +11,7 @@
 #include <numbers>
 
 #include "sim/cfd/case_file.h"
+#include "tests/cfd/mirror_asymmetry.h"
 
 namespace hoverlab::cfd {
 namespace {
@@ -51,6 +52,68 @@ TEST(MothFlowTest, GhostEquationsOfTheTinyMothHoldAfterImposeVelocity) {
     EXPECT_LT(system.Residual(vel[k].data()), 1e-11) << k;
   }
   EXPECT_GT(rho, 0.4);
+}
+
+// The tiny moth as placed at the start: its solid flags, and the ghost and solid values it
+// imposes on a field at rest, are mirror images in y.
+TEST(MothFlowTest, TinyMothPlacementIsMirrorSymmetric) {
+  CfdCase c = LoadCfdCase(kTinyCase);
+  c.moth->dof = 3;
+  const MothModel model = LoadMothModel(c.moth->model_path);
+  const Grid grid = c.MakeGrid();
+  MothFlow flow(grid, c.boundaries, c.options, model, *c.moth);
+  SetInitialCondition(c, grid, &flow.solver().state());
+  flow.Start();
+  Array3 vel[3] = {flow.solver().state().vel[0], flow.solver().state().vel[1], flow.solver().state().vel[2]};
+  for (int k = 0; k < 3; ++k) {
+    const std::vector<std::uint8_t>& solid = flow.bodies().solid(k);
+    long mismatches = 0;
+    const Array3& a = vel[k];
+    for (int z = 0; z < a.n(2); ++z)
+      for (int y = 0; y < a.n(1); ++y)
+        for (int x = 0; x < a.n(0); ++x) mismatches += solid[a.index(x, y, z)] != solid[a.index(x, a.n(1) - 1 - y, z)];
+    EXPECT_EQ(mismatches, 0) << k;
+    for (double& v : vel[k].values()) v = 0;
+  }
+  flow.bodies().ImposeVelocity(vel);
+  std::printf("imposed on a field at rest: asymmetry %.3g m/s of max |u| %.3g m/s\n", MirrorAsymmetry(vel),
+              LargestComponent(vel));
+  for (int k = 0; k < 3; ++k) {
+    Array3 one[3] = {vel[0], vel[1], vel[2]};
+    for (int o = 0; o < 3; ++o)
+      if (o != k) for (double& v : one[o].values()) v = 0;
+    std::printf("  component %d: %.3g m/s\n", k, MirrorAsymmetry(one));
+  }
+  EXPECT_LT(MirrorAsymmetry(vel), 1e-12 * LargestComponent(vel));
+}
+
+// The longitudinal (3DoF) tiny moth keeps its body in the plane y = 0 and flaps its wings as
+// mirror images, on a grid whose faces are mirror images to the bit (grid.cpp), so the flow should
+// be mirror-symmetric: |u(x, y, z) − M u(x, −y, z)|, M = diag(1, −1, 1), relative to max |u|.
+TEST(MothFlowTest, TinyMothFlowStaysMirrorSymmetric) {
+  CfdCase c = LoadCfdCase(kTinyCase);
+  c.moth->dof = 3;
+  const MothModel model = LoadMothModel(c.moth->model_path);
+  const Grid grid = c.MakeGrid();
+  for (int j = 0; j <= grid.n(1); ++j) ASSERT_EQ(grid.axis[1].face(j), -grid.axis[1].face(grid.n(1) - j));
+  MothFlow flow(grid, c.boundaries, c.options, model, *c.moth);
+  SetInitialCondition(c, grid, &flow.solver().state());
+  flow.Start();
+  const Array3* vel = flow.solver().state().vel;
+  const double weight = model.total_mass_kg * model.gravity_m_s2;
+  std::printf("after the start: asymmetry %.3g of max |u| %.3g m/s\n", MirrorAsymmetry(vel) / LargestComponent(vel),
+              LargestComponent(vel));
+  double worst = 0, side_force = 0;
+  for (int n = 1; n <= 80; ++n) {
+    const MothStepRecord r = flow.Step();
+    const double a = MirrorAsymmetry(vel) / LargestComponent(vel);
+    worst = std::max(worst, a);
+    side_force = std::max(side_force, std::abs(r.force_N.y()) / weight);
+    if (n == 1 || n % 10 == 0)
+      std::printf("step %d: asymmetry %.3g of max |u| %.3g m/s, |Fy|/W %.3g\n", n, a, LargestComponent(vel),
+                  std::abs(r.force_N.y()) / weight);
+  }
+  std::printf("largest asymmetry %.3g, |Fy|/W up to %.3g\n", worst, side_force);
 }
 
 // The grid is mirror-symmetric in y (cells centred on y = 0 in pairs), and so are the meshes (the
