@@ -41,9 +41,9 @@ Axis::Axis(const AxisSpec& spec, const std::string& name) : n_(spec.cells), peri
   face_.resize(n_ + 1);
   const Stretching& s = spec.stretching;
   switch (s.type) {
-    // Both spacings are symmetric about the middle: each face is placed from its nearer end, so
-    // that an axis with min_m = −max_m has faces that are exact negatives of each other (a grid
-    // mirror-symmetric to the bit, not to round-off, for mirror-symmetric flows).
+    // Each face is placed from its nearer end, so that an axis with min_m = −max_m (and, focused,
+    // a band symmetric about 0) has faces that are exact negatives of each other: a grid
+    // mirror-symmetric to the bit, not to round-off, for mirror-symmetric flows.
     case Stretching::Type::kUniform:
       for (int i = 0; i <= n_; ++i)
         face_[i] = 2 * i <= n_ ? spec.min_m + length * i / n_ : spec.max_m - length * (n_ - i) / n_;
@@ -76,9 +76,13 @@ Axis::Axis(const AxisSpec& spec, const std::string& name) : n_(spec.cells), peri
       w.insert(w.end(), wl.rbegin(), wl.rend());
       for (int k = 0; k < s.fine_cells; ++k) w.push_back(h);
       w.insert(w.end(), wr.begin(), wr.end());
+      // Summed from each end to the middle (the middle face of an even count the mean of both
+      // sums), so that a band symmetric about 0 gives faces that are exact negatives of each other.
       face_[0] = spec.min_m;
-      for (int i = 0; i < n_; ++i) face_[i + 1] = face_[i] + w[i];
       face_[n_] = spec.max_m;
+      for (int i = 0; 2 * (i + 1) <= n_; ++i) face_[i + 1] = face_[i] + w[i];
+      for (int i = n_; 2 * (i - 1) > n_; --i) face_[i - 1] = face_[i] - w[i - 1];
+      if (n_ % 2 == 0) face_[n_ / 2] = 0.5 * (face_[n_ / 2] + (face_[n_ / 2 + 1] - w[n_ / 2]));
       break;
     }
   }

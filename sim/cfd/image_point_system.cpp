@@ -25,14 +25,17 @@ ImagePointRow FreshRow(std::ptrdiff_t index, const std::ptrdiff_t nodes[8], cons
   return r;
 }
 
-ImagePointRow MeanRow(const ImagePointRow* rows, int count) {
+ImagePointRow MeanRow(const ImagePointRow* rows, const double* weights, int count) {
   assert(count >= 1 && count <= kMaxTies);
+  double total = 0;
+  for (int t = 0; t < count; ++t) total += weights[t];
   ImagePointRow r;
   r.index = rows[0].index;
   for (int t = 0; t < count; ++t) {
     assert(rows[t].index == r.index);
-    for (int m = 0; m < 8; ++m) r.nodes[8 * t + m] = rows[t].nodes[m], r.coef[8 * t + m] = rows[t].coef[m] / count;
-    r.rhs += rows[t].rhs / count;
+    const double w = weights[t] / total;
+    for (int m = 0; m < 8; ++m) r.nodes[8 * t + m] = rows[t].nodes[m], r.coef[8 * t + m] = w * rows[t].coef[m];
+    r.rhs += w * rows[t].rhs;
   }
   return r;
 }

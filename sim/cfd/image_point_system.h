@@ -27,10 +27,10 @@
 
 namespace hoverlab::cfd {
 
-// A point with several nearest surface points, equally far to kTieTolerance (moving_body.h: the
-// mirror images of one on a mirror plane, of one symmetric part or of mirror-image parts), gets
-// the mean of their equations, so that mirror-image geometry gives mirror-image equations
-// whatever the order of the parts or of their triangles. At most this many.
+// A point with several nearest surface points (moving_body.h: the mirror images of one on a
+// mirror plane, of one symmetric part or of mirror-image parts; or two parts' surfaces about as
+// far) gets a weighted mean of their equations, so that mirror-image geometry gives mirror-image
+// equations whatever the order of the parts or of their triangles. At most this many.
 inline constexpr int kMaxTies = 4;
 
 // One equation: u(index) + Σ_m coef[m] u(nodes[m]) = rhs (a node may be the point itself; the
@@ -61,8 +61,8 @@ struct ImagePointSolveSummary {
 ImagePointRow GhostRow(std::ptrdiff_t index, const std::ptrdiff_t nodes[8], const double weights[8], double wall_velocity);
 ImagePointRow FreshRow(std::ptrdiff_t index, const std::ptrdiff_t nodes[8], const double weights[8], double wall_velocity,
                        double lambda);
-// The mean of COUNT (1 to kMaxTies) one-stencil rows of the same point.
-ImagePointRow MeanRow(const ImagePointRow* rows, int count);
+// Σ_t WEIGHTS[t] ROWS[t] / Σ_t WEIGHTS[t] of COUNT (1 to kMaxTies) one-stencil rows of the same point.
+ImagePointRow MeanRow(const ImagePointRow* rows, const double* weights, int count);
 
 class ImagePointSystem {
  public:

@@ -95,21 +95,21 @@ PlacementStats MovingGhostCells::Place(const std::vector<RigidMotion>& motions, 
 }
 
 MovingGhostCells::Intercepts MovingGhostCells::NearestParts(const Eigen::Vector3d& x, std::uint32_t mask, double h) const {
-  const double tolerance = kTieTolerance * h;
+  const double band = kBlendBand * h;
   Intercepts out;
   double nearest = std::numeric_limits<double>::infinity();
   for (int part = 0; part < part_count(); ++part) {
     if (!(mask >> part & 1u)) continue;
     const RigidMotion& m = motions_[part];
     NearestPoint at[kMaxTies];
-    const int found = trees_[part].NearestAll(m.ToPart(x), tolerance, at, kMaxTies);
-    if (found == 0 || at[0].distance_m > nearest + tolerance) continue;
+    const int found = trees_[part].NearestAll(m.ToPart(x), kTieTolerance * h, at, kMaxTies);
+    if (found == 0 || at[0].distance_m > nearest + band) continue;
     if (at[0].distance_m < nearest) {
-      // Nearer than the points so far: keep those of them still within the tolerance.
+      // Nearer than the points so far: keep those of them still within the band.
       nearest = at[0].distance_m;
       int kept = 0;
       for (int t = 0; t < out.count; ++t)
-        if (out.at[t].distance_m <= nearest + tolerance) out.part[kept] = out.part[t], out.at[kept++] = out.at[t];
+        if (out.at[t].distance_m <= nearest + band) out.part[kept] = out.part[t], out.at[kept++] = out.at[t];
       out.count = kept;
     }
     for (int t = 0; t < found && out.count < kMaxTies; ++t) {
@@ -120,6 +120,7 @@ MovingGhostCells::Intercepts MovingGhostCells::NearestParts(const Eigen::Vector3
       ++out.count;
     }
   }
+  for (int t = 0; t < out.count; ++t) out.weight[t] = std::max(0.0, 1 - (out.at[t].distance_m - nearest) / band);
   return out;
 }
 
@@ -185,7 +186,7 @@ void MovingGhostCells::PlaceLocation(int c, FlowState* state, PlacementStats* st
             stencil(q.point + (q.distance_m + h) * q.normal, nodes, weights);
             tied[t] = FreshRow(p, nodes, weights, m.PointVelocity(q.point)[c], q.distance_m / (q.distance_m + h));
           }
-          out.fresh.push_back(MeanRow(tied, bi.count));
+          out.fresh.push_back(MeanRow(tied, bi.weight, bi.count));
           continue;
         }
         if (!was_solid) ++out.dead;
@@ -204,7 +205,10 @@ void MovingGhostCells::PlaceLocation(int c, FlowState* state, PlacementStats* st
             velocity = motions_[std::countr_zero(inside)].PointVelocity(x)[c];
           } else {
             const Intercepts owners = NearestParts(x, inside, LocalSpacing(g, idx));
-            for (int t = 0; t < owners.count; ++t) velocity += motions_[owners.part[t]].PointVelocity(x)[c] / owners.count;
+            double total = 0;
+            for (int t = 0; t < owners.count; ++t) total += owners.weight[t];
+            for (int t = 0; t < owners.count; ++t)
+              velocity += owners.weight[t] / total * motions_[owners.part[t]].PointVelocity(x)[c];
           }
           out.deep.push_back(p);
           out.deep_velocity.push_back(velocity);
@@ -216,7 +220,7 @@ void MovingGhostCells::PlaceLocation(int c, FlowState* state, PlacementStats* st
           stencil(2 * q.point - x, nodes, weights);
           tied[t] = GhostRow(p, nodes, weights, motions_[bi.part[t]].PointVelocity(q.point)[c]);
         }
-        out.ghosts.push_back(MeanRow(tied, bi.count));
+        out.ghosts.push_back(MeanRow(tied, bi.weight, bi.count));
       }
   }
   loc.deep.clear();

@@ -22,12 +22,16 @@
 //   dropped (one forward-Euler step there, immersed_boundary.h);
 // - dead point (fluid at tⁿ, inside at tⁿ⁺¹): it simply becomes a ghost or solid point whose value
 //   is imposed; its history is never read again.
-// Ties: a point with two or more nearest surface points (equally far to kTieTolerance of the
-// spacing; on the mirror plane the mirror images of one, on the two wings or on the body) takes
-// the mean of their equations (image_point_system.h: MeanRow; a deep point inside several parts
-// the mean of the nearest parts' rigid velocities), so mirror-image geometry gives mirror-image
-// equations whatever the order of the parts and their triangles (the v velocity of a ghost on the
-// mirror plane comes out 0, not one side's).
+// Ties: a point with two or more nearest surface points takes a weighted mean of their equations
+// (image_point_system.h: MeanRow; a deep point inside several parts the same mean of the parts'
+// rigid velocities). On one part's surface the ties are points equally far to kTieTolerance of
+// the spacing (on the mirror plane of the body, the mirror images of one), weighted alike. Across
+// parts the nearest point of each part whose distance d is within kBlendBand·h of the nearest d₀
+// counts, with weight 1 − (d − d₀)/(kBlendBand·h): the equations then change continuously when
+// the nearest part changes (a rolling moth's wings near the mirror plane, 1e-10 rad off symmetry,
+// otherwise flip their ghosts on the plane between one wing's equation and the other's, 0.3 W of
+// side force at 24³), and mirror-image parts give mirror-image equations whatever the order of
+// the parts (the v velocity of a ghost on the mirror plane comes out 0, not one wing's).
 // A part moves less than a cell per step (CFL < 1), so no point jumps from deep inside to the fluid.
 // Placement visits only the points in the bounding box of the parts now and of the solid points
 // of the last placement (a point outside both is fluid and stays so), plane by plane in parallel;
@@ -49,11 +53,15 @@
 
 namespace hoverlab::cfd {
 
-// Two surface points are equally near a point when their distances differ by at most this
+// Two points of one surface are equally near a point when their distances differ by at most this
 // fraction of the local spacing: far below any difference of geometry the grid can resolve, far
-// above the round-off of the distances (~1e-16 of them; mirror-image parts placed by mirror-image
-// motions give distances equal or a few ulps apart).
+// above the round-off of the distances (~1e-16 of them; mirror-image points of a mirror-symmetric
+// mesh give distances equal or a few ulps apart).
 inline constexpr double kTieTolerance = 1e-9;
+// The band, in local spacings, over which the parts' equations are blended (see above): small
+// enough to touch only the points about as near two parts, wide enough to hold the moth's
+// departures from symmetry that round-off starts in a free flight.
+inline constexpr double kBlendBand = 1e-2;
 
 // Point counts of one placement, summed over the three velocity components.
 struct PlacementStats {
@@ -86,13 +94,13 @@ class MovingGhostCells : public ImmersedBoundary {
   const ImagePointSystem& ghost_system(int c) const { return location_[c].ghost_system; }
 
  private:
-  // The nearest surface points to a point among some parts' surfaces: the nearest and every other
-  // within kTieTolerance of it (distinct points), by part and then as TriangleBvh::NearestAll
-  // orders them (at most kMaxTies).
+  // The nearest surface points to a point among some parts' surfaces and their weights (see the
+  // ties above), by part and then as TriangleBvh::NearestAll orders them (at most kMaxTies).
   struct Intercepts {
     int count = 0;
     int part[kMaxTies] = {};
     NearestPoint at[kMaxTies];  // in the lab
+    double weight[kMaxTies] = {};
   };
   // Points [lo, hi) along each axis; empty until a point is added.
   struct PointBox {
