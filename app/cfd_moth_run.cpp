@@ -138,8 +138,9 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
                              frame.angular_velocity_rad_s.x(), frame.angular_velocity_rad_s.z()});
       largest_roll = std::max(largest_roll, std::abs(attitude.roll_rad));
       largest_yaw = std::max(largest_yaw, std::abs(attitude.yaw_rad));
-      largest_side_force = std::max(largest_side_force, std::abs(r.force_N.y()));
     }
+    // Every moth's: a mirror-symmetric one (3DoF, fixed, prescribed) shows the solver's asymmetry.
+    largest_side_force = std::max(largest_side_force, std::abs(r.force_N.y()));
     WriteCsvRow(csv, row);
     if (step % c.output.progress_every == 0 || step == steps) {
       std::printf("step %ld t/T %.3f CFL %.3f Poisson %d%s Fz/W %.3f theta_b %.2f deg beta %.2f deg", step,
@@ -179,8 +180,8 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
     summary << ",\n  \"dof\": 6,\n  \"final_body_roll_deg\": " << FormatNumber(attitude.roll_rad * kDegPerRad)
             << ",\n  \"final_body_yaw_deg\": " << FormatNumber(attitude.yaw_rad * kDegPerRad)
             << ",\n  \"largest_abs_body_roll_deg\": " << FormatNumber(largest_roll * kDegPerRad)
-            << ",\n  \"largest_abs_body_yaw_deg\": " << FormatNumber(largest_yaw * kDegPerRad)
-            << ",\n  \"largest_abs_Fy_over_weight\": " << FormatNumber(largest_side_force / flow.weight_N());
+            << ",\n  \"largest_abs_body_yaw_deg\": " << FormatNumber(largest_yaw * kDegPerRad);
+  summary << ",\n  \"largest_abs_Fy_over_weight\": " << FormatNumber(largest_side_force / flow.weight_N());
   const double per_step = fz.empty() ? 0.0 : seconds / static_cast<double>(fz.size());
   summary << ",\n  \"seconds_per_step\": " << FormatNumber(per_step)
           << ",\n  \"seconds_per_wingbeat\": " << FormatNumber(per_step * steps_per_wingbeat)

@@ -88,11 +88,18 @@ TEST(MothFlowTest, TinyMothPlacementIsMirrorSymmetric) {
 }
 
 // The longitudinal (3DoF) tiny moth keeps its body in the plane y = 0 and flaps its wings as
-// mirror images, on a grid whose faces are mirror images to the bit (grid.cpp), so the flow should
-// be mirror-symmetric: |u(x, y, z) − M u(x, −y, z)|, M = diag(1, −1, 1), relative to max |u|.
+// mirror images, on a grid whose faces are mirror images to the bit (grid.cpp), so its flow must
+// be mirror-symmetric: |u(x, y, z) − M u(x, −y, z)|, M = diag(1, −1, 1), relative to max |u|. The
+// ghost and fresh equations are (ties, moving_body.h); what is left is the Poisson solve, whose
+// sweeps are not mirror-symmetric and which stops at its tolerance: over the wingbeat the
+// asymmetry is 2.4e-7 at the case's 1e-6, 2.0e-10 at 1e-9 and 7e-13 (round-off) at 1e-12
+// (measured; before the owner of a point inside several parts was its nearest part, 0.18 after
+// the start and up to 0.4). Held here for 20 steps at 1e-12: below 1e-11, so a source of
+// asymmetry of any size shows.
 TEST(MothFlowTest, TinyMothFlowStaysMirrorSymmetric) {
   CfdCase c = LoadCfdCase(kTinyCase);
   c.moth->dof = 3;
+  c.options.divergence_tolerance = 1e-12;
   const MothModel model = LoadMothModel(c.moth->model_path);
   const Grid grid = c.MakeGrid();
   for (int j = 0; j <= grid.n(1); ++j) ASSERT_EQ(grid.axis[1].face(j), -grid.axis[1].face(grid.n(1) - j));
@@ -101,47 +108,31 @@ TEST(MothFlowTest, TinyMothFlowStaysMirrorSymmetric) {
   flow.Start();
   const Array3* vel = flow.solver().state().vel;
   const double weight = model.total_mass_kg * model.gravity_m_s2;
-  std::printf("after the start: asymmetry %.3g of max |u| %.3g m/s\n", MirrorAsymmetry(vel) / LargestComponent(vel),
-              LargestComponent(vel));
-  double worst = 0, side_force = 0;
-  for (int n = 1; n <= 80; ++n) {
+  double worst = MirrorAsymmetry(vel) / LargestComponent(vel), side_force = 0;
+  std::printf("after the start: asymmetry %.3g of max |u| %.3g m/s\n", worst, LargestComponent(vel));
+  for (int n = 1; n <= 20; ++n) {
     const MothStepRecord r = flow.Step();
-    const double a = MirrorAsymmetry(vel) / LargestComponent(vel);
-    worst = std::max(worst, a);
+    worst = std::max(worst, MirrorAsymmetry(vel) / LargestComponent(vel));
     side_force = std::max(side_force, std::abs(r.force_N.y()) / weight);
-    if (n == 1 || n % 10 == 0)
-      std::printf("step %d: asymmetry %.3g of max |u| %.3g m/s, |Fy|/W %.3g\n", n, a, LargestComponent(vel),
-                  std::abs(r.force_N.y()) / weight);
   }
-  std::printf("largest asymmetry %.3g, |Fy|/W up to %.3g\n", worst, side_force);
+  std::printf("20 steps: asymmetry up to %.3g of max |u| (%.3g m/s now), |Fy|/W up to %.3g\n", worst,
+              LargestComponent(vel), side_force);
+  EXPECT_LT(worst, 1e-11);
+  EXPECT_LT(side_force, 1e-11);
 }
 
-// The grid is mirror-symmetric in y (cells centred on y = 0 in pairs), and so are the meshes (the
-// right wing is the left one mirrored) and the inside/outside flags at the start (checked while
-// writing this test: no mismatch of any part's flags with its mirror image). The lateral loads
-// would then be round-off, but they are not: after the first step F_y ≈ 0.02 W (up to ≈ 0.3 W
-// within the wingbeat), because the flow solver does not keep the mirror symmetry at this
-// resolution (mirrored ghost points near the body–wing-root junction get velocities ≈ 1 m/s
-// apart after the first projection). It is not the ghost equations: solved to 1e-12 instead of
-// four lexicographic sweeps (image_point_system.h), F_y is still 0.024 W at step 1 and up to
-// 0.27 W, and at the tolerance the ghost values of a mirror-symmetric field come out
-// mirror-symmetric for one part (image_point_system_test.cpp). Nor the Poisson tolerance (1e-13:
-// the same). Two sources found: the body mesh split every quad along the same diagonal, so its
-// surface was not its own mirror image (fixed, moth_meshes.cpp; by itself no smaller F_y); and
-// points inside both wing roots (a few per component, where the roots meet beside the body) are
-// owned by the lowest-numbered part, the left wing, both on the left and on the right, and v
-// points on the mirror plane inside both take one wing's wall velocity (3.8 m/s where symmetry
-// asks for 0). Owning such points by the nearest surface and holding the tied mirror-plane ones at
-// the wings' mean velocity (a change to MovingGhostCells::PlaceLocation, not made yet) cuts the
-// fluid's asymmetry after the start from 0.28 to 0.02 m/s and the peak F_y to 0.14 W, and leaves
-// mirror-plane points whose nearest body point is one of two mirror ties. So the 6DoF moth here
-// rolls and yaws a little, and its placement differs from the 3DoF one by a sideways fraction of a micrometre, which the staircase geometry
-// at 24³ turns into load differences of a few percent of the weight. What the test holds, with
-// bounds about three times the measured values (printed): roll and yaw below 0.5° (measured
-// 0.12°), the hinge's sideways drift below 0.1 mm (0.024 mm), and the longitudinal path within
-// 0.01 rad (0.003 rad) and 0.02 cells (0.004) of the 3DoF one while the 3DoF body pitches by 5°.
-// That in symmetric flight the 6DoF moth is the 3DoF one to round-off is shown where the loads can
-// be held symmetric: rigid_body_coupling_test.cpp (dynamics, placement, the sphere in the flow).
+// In symmetric flight the 6DoF moth is the 3DoF one up to the flow's mirror asymmetry: the grid
+// (to the bit), the meshes (the right wing the left one mirrored), the inside/outside flags and the
+// ghost and fresh equations (ties, moving_body.h) are mirror-symmetric, and what is left is the
+// Poisson solve stopping at this case's tolerance, 1e-6 (TinyMothFlowStaysMirrorSymmetric). That
+// is what the bounds hold, at about three times the values measured (printed): |F_y| below
+// 5e-7 W (measured 1.45e-7; 1.6e-8 at step 1), roll below 5e-9 rad (1.7e-9) and yaw below 2e-9 rad
+// (5.8e-10), the hinge's sideways drift below 1.5e-11 m (4.2e-12), and the longitudinal path
+// within 3e-12 rad (7.8e-13) and 2e-9 cells (6.3e-10), the force within 2e-7 W (6.6e-8) and the
+// control torque within 5e-12 of its peak (1.3e-12) of the 3DoF one, while the 3DoF body pitches by
+// 5°. (Before points inside several parts were owned by their nearest part, F_y was 0.02 W at
+// step 1 and up to 0.3 W, roll 0.12°.) The dynamics, placement and a sphere in the flow are
+// checked with loads held symmetric in rigid_body_coupling_test.cpp.
 TEST(MothFlowTest, SixDofMothInTheTinyCaseFliesTheThreeDofPath) {
   const int steps = 80;
   const std::vector<MothStepRecord> three = Fly(3, steps), six = Fly(6, steps);
@@ -172,19 +163,21 @@ TEST(MothFlowTest, SixDofMothInTheTinyCaseFliesTheThreeDofPath) {
   std::printf("3DoF after one wingbeat: theta_b %.3f deg, beta %.3f deg, hinge (%.3g, %.3g) mm; |T_C| up to %.3g N m\n",
               end.body_pitch_rad * 180 / std::numbers::pi, end.stroke_plane_rad * 180 / std::numbers::pi,
               end.hinge_m.x() * 1e3, end.hinge_m.z() * 1e3, largest_torque);
-  std::printf("6DoF lateral: |Fy|/W up to %.3g (step 1: %.3g, wingbeat mean %.3g), roll %.3g deg, yaw %.3g deg, "
-              "hinge y %.3g mm\n",
-              side_force, first_side_force, mean_side_force, roll * 180 / std::numbers::pi, yaw * 180 / std::numbers::pi,
-              hinge_y * 1e3);
+  std::printf("6DoF lateral: |Fy|/W up to %.3g (step 1: %.3g, wingbeat mean %.3g), roll %.3g rad, yaw %.3g rad, "
+              "hinge y %.3g m\n",
+              side_force, first_side_force, mean_side_force, roll, yaw, hinge_y);
   std::printf("6DoF - 3DoF: hinge %.3g cells, pitch angles %.3g rad, force %.3g W, control torque %.3g of its peak\n",
               position, angle, force, torque / largest_torque);
   EXPECT_GT(std::abs(end.body_pitch_rad - (model.body_pitch_rad + 10 * std::numbers::pi / 180)), 0.05);  // it moved
-  EXPECT_LT(roll, 0.5 * std::numbers::pi / 180);
-  EXPECT_LT(yaw, 0.5 * std::numbers::pi / 180);
-  EXPECT_LT(hinge_y, 1e-4);
-  EXPECT_LT(angle, 0.01);
-  EXPECT_LT(position, 0.02);
-  EXPECT_LT(torque, 0.05 * largest_torque);
+  EXPECT_LT(side_force, 5e-7);
+  EXPECT_LT(first_side_force, 5e-8);
+  EXPECT_LT(roll, 5e-9);
+  EXPECT_LT(yaw, 2e-9);
+  EXPECT_LT(hinge_y, 1.5e-11);
+  EXPECT_LT(angle, 3e-12);
+  EXPECT_LT(position, 2e-9);
+  EXPECT_LT(force, 2e-7);
+  EXPECT_LT(torque, 5e-12 * largest_torque);
   // The lateral columns' source: the record's 3D loads are the parts' sums.
   const MothStepRecord& r = six.back();
   EXPECT_LT((r.loads6.force_in_lab_N - r.force_N).norm(), 1e-15);

@@ -16,6 +16,7 @@
 #include "sim/cfd/rigid_motion.h"
 #include "sim/cfd/triangle_bvh.h"
 #include "tests/cfd/box_shapes.h"
+#include "tests/cfd/mirror_asymmetry.h"
 
 namespace hoverlab::cfd {
 namespace {
@@ -174,6 +175,57 @@ TEST(MovingBodyTest, PlacementInThePartsBoxesEqualsTaggingTheWholeGrid) {
     EXPECT_GT(fresh, 0) << "step " << step;
     EXPECT_EQ(stats.fresh, fresh) << "step " << step;
     EXPECT_EQ(stats.dead, dead) << "step " << step;
+  }
+}
+
+// Two wings, mirror images in y, whose roots overlap across the mirror plane (as the moth's do
+// beside the body), placed twice (fresh points at the second placement) and imposed on a field at
+// rest: the points inside both belong to the nearer wing and those on the plane to both
+// (moving_body.h: ties), so the field is mirror-symmetric, whatever the order of the parts (to
+// round-off: the tied equations' terms are summed in another order) and the same bit for bit on
+// one thread and on two.
+TEST(MovingBodyTest, MirrorImageWingsGiveAMirrorSymmetricFieldWhateverTheirOrderAndThreads) {
+  const Grid g = Box(24);
+  const TriangleMesh left = BoxMesh(Eigen::Vector3d(-0.3, -0.7, -0.09), Eigen::Vector3d(0.3, 0.13, 0.09));
+  const TriangleMesh right = BoxMesh(Eigen::Vector3d(-0.3, -0.13, -0.09), Eigen::Vector3d(0.3, 0.7, 0.09));
+  // The left wing's motion and its mirror image (ω a pseudovector: ω' = −M ω).
+  auto motions = [](double t) {
+    RigidMotion l, r;
+    l.rotation = Eigen::AngleAxisd(0.3 + t, Eigen::Vector3d::UnitX()).toRotationMatrix() *
+                 Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    l.velocity_m_s = Eigen::Vector3d(0.2, -0.1, 0.3);
+    l.angular_velocity_rad_s = Eigen::Vector3d(1.5, 0.4, -0.7);
+    const Eigen::Matrix3d m = Eigen::Vector3d(1, -1, 1).asDiagonal();
+    r.rotation = m * l.rotation * m;
+    r.velocity_m_s = m * l.velocity_m_s;
+    r.angular_velocity_rad_s = -(m * l.angular_velocity_rad_s);
+    return std::pair{l, r};
+  };
+  auto impose = [&](bool left_first, int threads) {
+    omp_set_num_threads(threads);
+    MovingGhostCells ib(g, left_first ? std::vector{left, right} : std::vector{right, left});
+    FlowState state = MakeFlowState(g);
+    for (int step = 0; step < 2; ++step) {
+      const auto [l, r] = motions(0.05 * step);
+      const PlacementStats stats = ib.Place(left_first ? std::vector{l, r} : std::vector{r, l}, step == 0 ? nullptr : &state);
+      if (step == 1) {
+        EXPECT_GT(stats.fresh, 0);
+      }
+      ib.ImposeVelocity(state.vel);
+    }
+    return state;
+  };
+  const FlowState a = impose(true, 1), b = impose(false, 1), a2 = impose(true, 2);
+  omp_set_num_threads(1);
+  EXPECT_GT(LargestComponent(a.vel), 0.5);
+  EXPECT_LT(MirrorAsymmetry(a.vel), 1e-12);
+  EXPECT_LT(MirrorAsymmetry(b.vel), 1e-12);
+  for (int c = 0; c < 3; ++c) {
+    double largest = 0;
+    for (std::size_t p = 0; p < a.vel[c].values().size(); ++p)
+      largest = std::max(largest, std::abs(a.vel[c].values()[p] - b.vel[c].values()[p]));
+    EXPECT_LT(largest, 1e-13) << c;
+    EXPECT_EQ(a.vel[c].values(), a2.vel[c].values()) << c;
   }
 }
 
