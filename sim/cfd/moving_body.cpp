@@ -94,7 +94,8 @@ PlacementStats MovingGhostCells::Place(const std::vector<RigidMotion>& motions, 
   return stats;
 }
 
-MovingGhostCells::Intercepts MovingGhostCells::NearestParts(const Eigen::Vector3d& x, std::uint32_t mask, double h) const {
+MovingGhostCells::Intercepts MovingGhostCells::NearestParts(const Eigen::Vector3d& x, std::uint32_t mask,
+                                                            double h) const {
   const double band = kBlendBand * h;
   Intercepts out;
   double nearest = std::numeric_limits<double>::infinity();

@@ -84,8 +84,6 @@ TEST(MovingBodyTest, BvhNearestPointEqualsTheBruteForceSearch) {
   }
 }
 
-
-
 // NearestAll: inside a slab midway between its faces the two faces' points (mirror images), off
 // the middle the nearer one; near an edge the edge's point once, with the mean of the two faces'
 // normals; and the nearest of all as Nearest finds it.
@@ -229,7 +227,8 @@ TEST(MovingBodyTest, MirrorImageWingsGiveAMirrorSymmetricFieldWhateverTheirOrder
     FlowState state = MakeFlowState(g);
     for (int step = 0; step < 2; ++step) {
       const auto [l, r] = motions(0.05 * step);
-      const PlacementStats stats = ib.Place(left_first ? std::vector{l, r} : std::vector{r, l}, step == 0 ? nullptr : &state);
+      const PlacementStats stats =
+          ib.Place(left_first ? std::vector{l, r} : std::vector{r, l}, step == 0 ? nullptr : &state);
       if (step == 1) {
         EXPECT_GT(stats.fresh, 0);
       }
