@@ -27,9 +27,9 @@
 
 namespace hoverlab::cfd {
 
-// A point with several nearest surface points (moving_body.h: the mirror images of one on a
-// mirror plane, of one symmetric part or of mirror-image parts; or two parts' surfaces about as
-// far) gets a weighted mean of their equations, so that mirror-image geometry gives mirror-image
+// A point with several nearest surface points about as far (moving_body.h: the mirror images of
+// one on a mirror plane, of one symmetric part or of mirror-image parts; two parts' surfaces; a
+// thin plate's two faces) gets a weighted mean of their equations, so that mirror-image geometry gives mirror-image
 // equations whatever the order of the parts or of their triangles. At most this many.
 inline constexpr int kMaxTies = 4;
 

@@ -103,7 +103,7 @@ MovingGhostCells::Intercepts MovingGhostCells::NearestParts(const Eigen::Vector3
     if (!(mask >> part & 1u)) continue;
     const RigidMotion& m = motions_[part];
     NearestPoint at[kMaxTies];
-    const int found = trees_[part].NearestAll(m.ToPart(x), kTieTolerance * h, at, kMaxTies);
+    const int found = trees_[part].NearestAll(m.ToPart(x), band, at, kMaxTies);
     if (found == 0 || at[0].distance_m > nearest + band) continue;
     if (at[0].distance_m < nearest) {
       // Nearer than the points so far: keep those of them still within the band.
@@ -113,12 +113,21 @@ MovingGhostCells::Intercepts MovingGhostCells::NearestParts(const Eigen::Vector3
         if (out.at[t].distance_m <= nearest + band) out.part[kept] = out.part[t], out.at[kept++] = out.at[t];
       out.count = kept;
     }
-    for (int t = 0; t < found && out.count < kMaxTies; ++t) {
-      out.part[out.count] = part;
-      out.at[out.count] = at[t];
-      out.at[out.count].point = m.ToLab(at[t].point);
-      out.at[out.count].normal = m.rotation * at[t].normal;
-      ++out.count;
+    for (int t = 0; t < found; ++t) {
+      // When the list is full, a nearer point replaces the farthest.
+      int slot = out.count;
+      if (slot == kMaxTies) {
+        slot = 0;
+        for (int o = 1; o < out.count; ++o)
+          if (out.at[o].distance_m > out.at[slot].distance_m) slot = o;
+        if (at[t].distance_m >= out.at[slot].distance_m) continue;
+      } else {
+        ++out.count;
+      }
+      out.part[slot] = part;
+      out.at[slot] = at[t];
+      out.at[slot].point = m.ToLab(at[t].point);
+      out.at[slot].normal = m.rotation * at[t].normal;
     }
   }
   for (int t = 0; t < out.count; ++t) out.weight[t] = std::max(0.0, 1 - (out.at[t].distance_m - nearest) / band);

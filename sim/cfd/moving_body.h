@@ -24,14 +24,15 @@
 //   is imposed; its history is never read again.
 // Ties: a point with two or more nearest surface points takes a weighted mean of their equations
 // (image_point_system.h: MeanRow; a deep point inside several parts the same mean of the parts'
-// rigid velocities). On one part's surface the ties are points equally far to kTieTolerance of
-// the spacing (on the mirror plane of the body, the mirror images of one), weighted alike. Across
-// parts the nearest point of each part whose distance d is within kBlendBand·h of the nearest d₀
-// counts, with weight 1 − (d − d₀)/(kBlendBand·h): the equations then change continuously when
-// the nearest part changes (a rolling moth's wings near the mirror plane, 1e-10 rad off symmetry,
-// otherwise flip their ghosts on the plane between one wing's equation and the other's, 0.3 W of
-// side force at 24³), and mirror-image parts give mirror-image equations whatever the order of
-// the parts (the v velocity of a ghost on the mirror plane comes out 0, not one wing's).
+// rigid velocities). The points are the minima of the distance over each part's surface
+// (triangle_bvh.h: NearestAll; on one surface the mirror images of one on the body's mirror plane,
+// the two faces inside a thin wing) whose distance d is within kBlendBand·h of the nearest d₀, over all the parts the point is in (a fresh point: all parts), with weight
+// 1 − (d − d₀)/(kBlendBand·h). So the equations change continuously when the nearest point jumps
+// from one side to the other (a free moth, 1e-10 rad off symmetry by round-off, otherwise flips
+// its ghosts on the mirror plane between one wing's or one side of the body's equation and the
+// other's: 0.3 W of side force at 24³), and mirror-image geometry gives mirror-image equations
+// whatever the order of the parts and their triangles (the v velocity of a ghost on the mirror
+// plane comes out 0, not one side's).
 // A part moves less than a cell per step (CFL < 1), so no point jumps from deep inside to the fluid.
 // Placement visits only the points in the bounding box of the parts now and of the solid points
 // of the last placement (a point outside both is fluid and stays so), plane by plane in parallel;
@@ -53,16 +54,11 @@
 
 namespace hoverlab::cfd {
 
-// Two points of one surface are equally near a point when their distances differ by at most this
-// fraction of the local spacing: far below any difference of geometry the grid can resolve, far
-// above the round-off of the distances (~1e-16 of them; mirror-image points of a mirror-symmetric
-// mesh give distances equal or a few ulps apart).
-inline constexpr double kTieTolerance = 1e-9;
-// The band, in local spacings, over which the parts' equations are blended (see above): small
-// enough to touch only the points about as near two parts, wide enough to hold the moth's
-// departures from symmetry that round-off starts in a free flight.
+// The band, in local spacings h, over which the nearest points' equations are blended (see
+// above): small enough to touch only the points about as near two of them, wide enough to hold the
+// departures from symmetry that round-off starts in a free flight (1e-9 h after two wingbeats of
+// the tiny moth).
 inline constexpr double kBlendBand = 1e-2;
-
 // Point counts of one placement, summed over the three velocity components.
 struct PlacementStats {
   long solid = 0, ghosts = 0, fresh = 0, dead = 0;
@@ -95,7 +91,8 @@ class MovingGhostCells : public ImmersedBoundary {
 
  private:
   // The nearest surface points to a point among some parts' surfaces and their weights (see the
-  // ties above), by part and then as TriangleBvh::NearestAll orders them (at most kMaxTies).
+  // ties above), by part and then as TriangleBvh::NearestAll orders them (at most kMaxTies; the
+  // farthest left out).
   struct Intercepts {
     int count = 0;
     int part[kMaxTies] = {};

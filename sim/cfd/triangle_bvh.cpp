@@ -98,9 +98,10 @@ NearestPoint TriangleBvh::Nearest(const Eigen::Vector3d& x) const {
   return best;
 }
 
-int TriangleBvh::NearestAll(const Eigen::Vector3d& x, double tolerance, NearestPoint* out, int capacity) const {
+int TriangleBvh::NearestAll(const Eigen::Vector3d& x, double band, NearestPoint* out, int capacity) const {
   if (nodes_.empty() || capacity <= 0) return 0;
-  // Every triangle whose closest point is within TOLERANCE of the best distance so far.
+  // Every triangle whose closest point is within BAND of the best distance so far (when the list
+  // is full, a nearer one replaces the farthest).
   struct Candidate {
     Eigen::Vector3d point;
     int triangle;
@@ -115,21 +116,28 @@ int TriangleBvh::NearestAll(const Eigen::Vector3d& x, double tolerance, NearestP
   stack[top++] = 0;
   while (top > 0) {
     const Node& node = nodes_[stack[--top]];
-    if (std::sqrt(BoxDistanceSquared(x, node.lo, node.hi)) > best + tolerance) continue;
+    if (std::sqrt(BoxDistanceSquared(x, node.lo, node.hi)) > best + band) continue;
     if (node.left < 0) {
       for (int k = node.first; k < node.first + node.count; ++k) {
         const int t = order_[k];
         const Eigen::Vector3d q = ClosestPointOnTriangle(x, a_[t], b_[t], c_[t]);
         const double d = (q - x).norm();
-        if (d > best + tolerance) continue;
+        if (d > best + band) continue;
         if (d < best) {
           best = d;
           int kept = 0;
           for (int m = 0; m < count; ++m)
-            if (found[m].distance <= best + tolerance) found[kept++] = found[m];
+            if (found[m].distance <= best + band) found[kept++] = found[m];
           count = kept;
         }
-        if (count < kCandidates) found[count++] = {q, t, d};
+        if (count < kCandidates) {
+          found[count++] = {q, t, d};
+          continue;
+        }
+        int farthest = 0;
+        for (int m = 1; m < count; ++m)
+          if (found[m].distance > found[farthest].distance) farthest = m;
+        if (d < found[farthest].distance) found[farthest] = {q, t, d};
       }
       continue;
     }
@@ -140,23 +148,32 @@ int TriangleBvh::NearestAll(const Eigen::Vector3d& x, double tolerance, NearestP
     stack[top++] = left_first ? node.left : node.right;
   }
   // Nearest first, then by coordinates and triangle, so that the result does not depend on the
-  // traversal; then the points that coincide merged, their normals summed.
+  // traversal. A triangle's point that lies on a nearer candidate's triangle (on their shared edge
+  // or vertex) is not a minimum of the distance over the surface, so it is dropped; the points
+  // several triangles share, where the minimum lies on an edge or a vertex, merge their normals.
   std::sort(found, found + count, [](const Candidate& p, const Candidate& q) {
     if (p.distance != q.distance) return p.distance < q.distance;
     for (int d = 0; d < 3; ++d)
       if (p.point[d] != q.point[d]) return p.point[d] < q.point[d];
     return p.triangle < q.triangle;
   });
+  const double same = 1e-7 * band;
+  auto on_triangle = [&](const Eigen::Vector3d& q, int t) {
+    return (ClosestPointOnTriangle(q, a_[t], b_[t], c_[t]) - q).norm() <= same;
+  };
   int n = 0;
   for (int m = 0; m < count; ++m) {
-    int same = -1;
-    for (int o = 0; o < n && same < 0; ++o)
-      if ((out[o].point - found[m].point).norm() <= tolerance) same = o;
-    if (same >= 0) {
-      out[same].normal += normals_[found[m].triangle];
+    int coincident = -1;
+    for (int o = 0; o < n && coincident < 0; ++o)
+      if ((out[o].point - found[m].point).norm() <= same) coincident = o;
+    if (coincident >= 0) {
+      out[coincident].normal += normals_[found[m].triangle];
       continue;
     }
-    if (n == capacity) continue;
+    bool beside = false;
+    for (int o = 0; o < m && !beside; ++o)
+      beside = found[o].distance < found[m].distance - same && on_triangle(found[m].point, found[o].triangle);
+    if (beside || n == capacity) continue;
     out[n].point = found[m].point;
     out[n].triangle = found[m].triangle;
     out[n].distance_m = found[m].distance;

@@ -26,11 +26,13 @@ class TriangleBvh {
   TriangleBvh() = default;
   explicit TriangleBvh(const TriangleMesh& mesh);
   NearestPoint Nearest(const Eigen::Vector3d& x) const;
-  // Every surface point as near to X as the nearest to TOLERANCE (m), points closer than TOLERANCE
-  // to each other counted once: on a mirror plane of a mirror-symmetric surface the two mirror
-  // images of the nearest point. Fills up to CAPACITY of OUT, nearest first (then in the order of
-  // their coordinates), and returns how many.
-  int NearestAll(const Eigen::Vector3d& x, double tolerance, NearestPoint* out, int capacity) const;
+  // The minima of the distance from X over the surface whose distance is within BAND (m) of the
+  // nearest: the nearest, and a second one as the mirror image of the nearest on a mirror plane or
+  // the other face inside a thin plate; not a neighbouring triangle's point beside the nearest,
+  // which lies on the edge or vertex it shares with a nearer triangle. A minimum on an edge or a
+  // vertex is counted once, with the unit mean of the normals of the triangles there. Fills up to
+  // CAPACITY of OUT, nearest first (then in the order of their coordinates), and returns how many.
+  int NearestAll(const Eigen::Vector3d& x, double band, NearestPoint* out, int capacity) const;
   // Unit outward normal of triangle T (counter-clockwise seen from outside).
   Eigen::Vector3d Normal(int t) const { return normals_[t]; }
 

@@ -126,10 +126,10 @@ TEST(MothFlowTest, TinyMothFlowStaysMirrorSymmetric) {
 // ghost and fresh equations (ties, moving_body.h) are mirror-symmetric, and what is left is the
 // Poisson solve stopping at this case's tolerance, 1e-6 (TinyMothFlowStaysMirrorSymmetric). That
 // is what the bounds hold, at about three times the values measured (printed): |F_y| below
-// 5e-7 W (measured 1.45e-7; 1.6e-8 at step 1), roll below 5e-9 rad (1.7e-9) and yaw below 2e-9 rad
-// (5.8e-10), the hinge's sideways drift below 1.5e-11 m (4.2e-12), and the longitudinal path
-// within 3e-12 rad (7.8e-13) and 2e-9 cells (6.3e-10), the force within 2e-7 W (6.6e-8) and the
-// control torque within 5e-12 of its peak (1.3e-12) of the 3DoF one, while the 3DoF body pitches by
+// 5e-7 W (measured 1.44e-7; 1.8e-8 at step 1), roll below 5e-9 rad (1.6e-9) and yaw below 2e-9 rad
+// (5.1e-10), the hinge's sideways drift below 1.5e-11 m (4.5e-12), and the longitudinal path
+// within 3e-12 rad (8.2e-13) and 2e-9 cells (6.7e-10), the force within 2e-7 W (6.3e-8) and the
+// control torque within 5e-12 of its peak (1.7e-12) of the 3DoF one, while the 3DoF body pitches by
 // 5°. (Before points inside several parts were owned by their nearest part, F_y was 0.02 W at
 // step 1 and up to 0.3 W, roll 0.12°.) The dynamics, placement and a sphere in the flow are
 // checked with loads held symmetric in rigid_body_coupling_test.cpp.

@@ -84,25 +84,27 @@ TEST(MovingBodyTest, BvhNearestPointEqualsTheBruteForceSearch) {
   }
 }
 
-// NearestAll: inside a slab midway between its faces the two faces' points (mirror images), off
-// the middle the nearer one; near an edge the edge's point once, with the mean of the two faces'
-// normals; and the nearest of all as Nearest finds it.
+// NearestAll: inside a slab 0.4 thick midway between its faces the two faces' points (distinct
+// minima), and within the band of the middle still both; off it the nearer one; near an edge the
+// edge's point once, with the mean of the two faces' normals (the neighbouring triangles' points
+// in the band lie beside it); and the nearest of all as Nearest finds it.
 TEST(MovingBodyTest, BvhNearestAllFindsEveryEquallyNearPointOnce) {
   const TriangleBvh slab(BoxMesh(Eigen::Vector3d(-0.5, -0.5, -0.2), Eigen::Vector3d(0.5, 0.5, 0.2)));
   NearestPoint at[4];
-  ASSERT_EQ(slab.NearestAll(Eigen::Vector3d(0.1, 0.05, 0), 1e-12, at, 4), 2);
+  ASSERT_EQ(slab.NearestAll(Eigen::Vector3d(0.1, 0.05, 0), 1e-3, at, 4), 2);
   for (int t = 0; t < 2; ++t) {  // one on each face, in either order (the distances differ by round-off)
     const double side = at[t].point.z() > 0 ? 1 : -1;
     EXPECT_NEAR((at[t].point - Eigen::Vector3d(0.1, 0.05, 0.2 * side)).norm(), 0, 1e-15);
     EXPECT_NEAR(at[t].normal.z(), side, 1e-15);
   }
   EXPECT_LT(at[0].point.z() * at[1].point.z(), 0);
-  EXPECT_EQ(slab.NearestAll(Eigen::Vector3d(0.1, 0.05, 0.01), 1e-12, at, 4), 1);
-  ASSERT_EQ(slab.NearestAll(Eigen::Vector3d(0.6, 0.1, 0.3), 1e-12, at, 4), 1);
+  EXPECT_EQ(slab.NearestAll(Eigen::Vector3d(0.1, 0.05, 4e-4), 1e-3, at, 4), 2);
+  EXPECT_EQ(slab.NearestAll(Eigen::Vector3d(0.1, 0.05, 6e-4), 1e-3, at, 4), 1);
+  ASSERT_EQ(slab.NearestAll(Eigen::Vector3d(0.6, 0.1, 0.3), 1e-3, at, 4), 1);
   EXPECT_NEAR((at[0].point - Eigen::Vector3d(0.5, 0.1, 0.2)).norm(), 0, 1e-15);
   EXPECT_NEAR((at[0].normal - Eigen::Vector3d(1, 0, 1).normalized()).norm(), 0, 1e-15);
   const Eigen::Vector3d x(0.3, -0.1, 0.7);
-  ASSERT_EQ(slab.NearestAll(x, 1e-12, at, 4), 1);
+  ASSERT_EQ(slab.NearestAll(x, 1e-3, at, 4), 1);
   EXPECT_EQ(at[0].distance_m, slab.Nearest(x).distance_m);
 }
 
