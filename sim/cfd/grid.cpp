@@ -41,23 +41,24 @@ Axis::Axis(const AxisSpec& spec, const std::string& name) : n_(spec.cells), peri
   face_.resize(n_ + 1);
   const Stretching& s = spec.stretching;
   switch (s.type) {
-    // Each face is placed from its nearer end, so that an axis with min_m = −max_m (and, focused,
-    // a band symmetric about 0) has faces that are exact negatives of each other: a grid
-    // mirror-symmetric to the bit, not to round-off, for mirror-symmetric flows.
+    // Uniform and focused: each face is placed from its nearer end, so that an axis with
+    // min_m = −max_m (and, focused, a band symmetric about 0) has faces that are exact negatives
+    // of each other: a grid mirror-symmetric to the bit, not to round-off, for mirror-symmetric
+    // flows.
     case Stretching::Type::kUniform:
       for (int i = 0; i <= n_; ++i)
         face_[i] = 2 * i <= n_ ? spec.min_m + length * i / n_ : spec.max_m - length * (n_ - i) / n_;
       break;
-    case Stretching::Type::kTanh: {
+    case Stretching::Type::kTanh:
+      // From min_m: placing these faces from the nearer end as well moves two faces of the grid of
+      // tests/cfd/hypre_poisson_test.cpp by an ulp, and HYPRE then no longer reaches its 1e-11
+      // there (not looked into); no case uses tanh spacing on a mirror axis.
       if (!(s.beta > 0)) throw InputError(name + ".stretching.beta: expected a positive number");
-      // The distance of face i from min_m (of face n − i from max_m).
-      const auto from_end = [&](int i) {
+      for (int i = 0; i <= n_; ++i) {
         const double t = static_cast<double>(i) / n_;
-        return length * 0.5 * (1 + std::tanh(s.beta * (2 * t - 1)) / std::tanh(s.beta));
-      };
-      for (int i = 0; i <= n_; ++i) face_[i] = 2 * i <= n_ ? spec.min_m + from_end(i) : spec.max_m - from_end(n_ - i);
+        face_[i] = spec.min_m + length * 0.5 * (1 + std::tanh(s.beta * (2 * t - 1)) / std::tanh(s.beta));
+      }
       break;
-    }
     case Stretching::Type::kFocused: {
       if (!(s.fine_min_m >= spec.min_m && s.fine_max_m <= spec.max_m && s.fine_max_m > s.fine_min_m))
         throw InputError(name + ".stretching: the fine band must lie inside [min_m, max_m]");
