@@ -26,13 +26,14 @@
 // (image_point_system.h: MeanRow; a deep point inside several parts the same mean of the parts'
 // rigid velocities). The points are the minima of the distance over each part's surface
 // (triangle_bvh.h: NearestAll; on one surface the mirror images of one on the body's mirror plane,
-// the two faces inside a thin wing) whose distance d is within kBlendBand·h of the nearest d₀, over all the parts the point is in (a fresh point: all parts), with weight
+// the two faces inside a thin wing) whose distance d is within kBlendBand·h of the nearest d₀,
+// over all the parts the point is in (a fresh point: all parts), with weight
 // 1 − (d − d₀)/(kBlendBand·h). So the equations change continuously when the nearest point jumps
-// from one side to the other (a free moth, 1e-10 rad off symmetry by round-off, otherwise flips
-// its ghosts on the mirror plane between one wing's or one side of the body's equation and the
-// other's: 0.3 W of side force at 24³), and mirror-image geometry gives mirror-image equations
-// whatever the order of the parts and their triangles (the v velocity of a ghost on the mirror
-// plane comes out 0, not one side's).
+// from one side to the other (with exact ties only, the free 24³ tiny moth, rolled 7e-10 rad by
+// round-off, flipped its ghosts on the mirror plane from the mean of the wings' equations to one
+// wing's: 0.32 W of side force), and mirror-image geometry gives mirror-image equations whatever
+// the order of the parts and their triangles (the v velocity of a ghost on the mirror plane comes
+// out 0, not one side's).
 // A part moves less than a cell per step (CFL < 1), so no point jumps from deep inside to the fluid.
 // Placement visits only the points in the bounding box of the parts now and of the solid points
 // of the last placement (a point outside both is fluid and stays so), plane by plane in parallel;
@@ -56,9 +57,10 @@ namespace hoverlab::cfd {
 
 // The band, in local spacings h, over which the nearest points' equations are blended (see
 // above): small enough to touch only the points about as near two of them, wide enough to hold the
-// departures from symmetry that round-off starts in a free flight (1e-9 h after two wingbeats of
-// the tiny moth).
+// departures from symmetry that round-off starts in a free flight (the tiny moth's hinge drifts
+// 1.6e-8 m sideways, 2.4e-6 h, in 3.5 wingbeats).
 inline constexpr double kBlendBand = 1e-2;
+
 // Point counts of one placement, summed over the three velocity components.
 struct PlacementStats {
   long solid = 0, ghosts = 0, fresh = 0, dead = 0;
