@@ -41,10 +41,18 @@ Axis::Axis(const AxisSpec& spec, const std::string& name) : n_(spec.cells), peri
   face_.resize(n_ + 1);
   const Stretching& s = spec.stretching;
   switch (s.type) {
+    // Uniform and focused: each face is placed from its nearer end, so that an axis with
+    // min_m = −max_m (and, focused, a band symmetric about 0) has faces that are exact negatives
+    // of each other: a grid mirror-symmetric to the bit, not to round-off, for mirror-symmetric
+    // flows.
     case Stretching::Type::kUniform:
-      for (int i = 0; i <= n_; ++i) face_[i] = spec.min_m + length * i / n_;
+      for (int i = 0; i <= n_; ++i)
+        face_[i] = 2 * i <= n_ ? spec.min_m + length * i / n_ : spec.max_m - length * (n_ - i) / n_;
       break;
     case Stretching::Type::kTanh:
+      // From min_m: placing these faces from the nearer end as well moves two faces of the grid of
+      // tests/cfd/hypre_poisson_test.cpp by an ulp, and HYPRE then no longer reaches its 1e-11
+      // there (not looked into); no case uses tanh spacing on a mirror axis.
       if (!(s.beta > 0)) throw InputError(name + ".stretching.beta: expected a positive number");
       for (int i = 0; i <= n_; ++i) {
         const double t = static_cast<double>(i) / n_;
@@ -69,9 +77,13 @@ Axis::Axis(const AxisSpec& spec, const std::string& name) : n_(spec.cells), peri
       w.insert(w.end(), wl.rbegin(), wl.rend());
       for (int k = 0; k < s.fine_cells; ++k) w.push_back(h);
       w.insert(w.end(), wr.begin(), wr.end());
+      // Summed from each end to the middle (the middle face of an even count the mean of both
+      // sums), so that a band symmetric about 0 gives faces that are exact negatives of each other.
       face_[0] = spec.min_m;
-      for (int i = 0; i < n_; ++i) face_[i + 1] = face_[i] + w[i];
       face_[n_] = spec.max_m;
+      for (int i = 0; 2 * (i + 1) <= n_; ++i) face_[i + 1] = face_[i] + w[i];
+      for (int i = n_; 2 * (i - 1) > n_; --i) face_[i - 1] = face_[i] - w[i - 1];
+      if (n_ % 2 == 0) face_[n_ / 2] = 0.5 * (face_[n_ / 2] + (face_[n_ / 2 + 1] - w[n_ / 2]));
       break;
     }
   }

@@ -5,7 +5,8 @@
 // some part with a fluid neighbour along an axis is a ghost point GP. Its body intercept BI is the
 // nearest point of the surface of the part it is in (triangle_bvh.h), the image point IP = 2 BI − GP
 // lies in the fluid, and the ghost value makes the linear profile through GP and IP meet the wall
-// velocity at BI:
+// velocity at BI (a point inside several parts, as where the wing roots overlap the body and each
+// other, belongs to the part whose surface is nearest; see the ties below):
 //   u_GP = 2 u_wall(BI) − u_IP,   u_wall(x) = v_o + ω × (x − o) of that part at tⁿ⁺¹,
 // with u_IP trilinear in the eight points around IP (ghost neighbours unknowns of one small linear
 // system, image_point_system.h, solved to its tolerance; points deeper inside a part holding that
@@ -21,6 +22,18 @@
 //   dropped (one forward-Euler step there, immersed_boundary.h);
 // - dead point (fluid at tⁿ, inside at tⁿ⁺¹): it simply becomes a ghost or solid point whose value
 //   is imposed; its history is never read again.
+// Ties: a point with two or more nearest surface points takes a weighted mean of their equations
+// (image_point_system.h: MeanRow; a deep point inside several parts the same mean of the parts'
+// rigid velocities). The points are the minima of the distance over each part's surface
+// (triangle_bvh.h: NearestAll; on one surface the mirror images of one on the body's mirror plane,
+// the two faces inside a thin wing) whose distance d is within kBlendBand·h of the nearest d₀,
+// over all the parts the point is in (a fresh point: all parts), with weight
+// 1 − (d − d₀)/(kBlendBand·h). So the equations change continuously when the nearest point jumps
+// from one side to the other (with exact ties only, the free 24³ tiny moth, rolled 7e-10 rad by
+// round-off, flipped its ghosts on the mirror plane from the mean of the wings' equations to one
+// wing's: 0.32 W of side force), and mirror-image geometry gives mirror-image equations whatever
+// the order of the parts and their triangles (the v velocity of a ghost on the mirror plane comes
+// out 0, not one side's).
 // A part moves less than a cell per step (CFL < 1), so no point jumps from deep inside to the fluid.
 // Placement visits only the points in the bounding box of the parts now and of the solid points
 // of the last placement (a point outside both is fluid and stays so), plane by plane in parallel;
@@ -41,6 +54,12 @@
 #include "sim/model/mesh.h"
 
 namespace hoverlab::cfd {
+
+// The band, in local spacings h, over which the nearest points' equations are blended (see
+// above): small enough to touch only the points about as near two of them, wide enough to hold the
+// departures from symmetry that round-off starts in a free flight (the tiny moth's hinge drifts
+// 1.6e-8 m sideways, 2.4e-6 h, in 3.5 wingbeats).
+inline constexpr double kBlendBand = 1e-2;
 
 // Point counts of one placement, summed over the three velocity components.
 struct PlacementStats {
@@ -68,23 +87,19 @@ class MovingGhostCells : public ImmersedBoundary {
   std::vector<std::uint8_t> CellSolidFlags() const;
   // Solid flags of velocity component C's points, indexed like its Array3.
   const std::vector<std::uint8_t>& solid(int c) const { return location_[c].solid; }
-  long ghost_count(int c) const { return static_cast<long>(location_[c].ghosts.size()); }
+  long ghost_count(int c) const { return location_[c].ghost_count; }
   // The ghost equations of velocity component C at the current placement (for checks).
   const ImagePointSystem& ghost_system(int c) const { return location_[c].ghost_system; }
 
  private:
-  struct Ghost {
-    std::ptrdiff_t index = 0;
-    double wall_velocity = 0;  // component c of u_wall(BI)
-    std::ptrdiff_t nodes[8] = {};
-    double weights[8] = {};
-  };
-  struct Fresh {
-    std::ptrdiff_t index = 0;
-    double wall_velocity = 0;
-    double lambda = 0;  // d/(d + h)
-    std::ptrdiff_t nodes[8] = {};
-    double weights[8] = {};
+  // The nearest surface points to a point among some parts' surfaces and their weights (see the
+  // ties above), by part and then as TriangleBvh::NearestAll orders them (at most kMaxTies; the
+  // farthest left out).
+  struct Intercepts {
+    int count = 0;
+    int part[kMaxTies] = {};
+    NearestPoint at[kMaxTies];  // in the lab
+    double weight[kMaxTies] = {};
   };
   // Points [lo, hi) along each axis; empty until a point is added.
   struct PointBox {
@@ -100,22 +115,23 @@ class MovingGhostCells : public ImmersedBoundary {
   struct PlaneLists {
     std::vector<std::ptrdiff_t> deep;
     std::vector<double> deep_velocity;
-    std::vector<Ghost> ghosts;
-    std::vector<Fresh> fresh;
+    std::vector<ImagePointRow> ghosts, fresh;
     long solid = 0, dead = 0;
   };
   struct Location {
     LocationGrid points;
-    std::vector<std::uint8_t> solid;   // 1 inside some part
-    std::vector<std::int8_t> owner;    // the part a solid point belongs to (first containing it), −1 fluid
-    std::vector<std::ptrdiff_t> deep;  // solid points that are not ghosts
+    std::vector<std::uint8_t> solid;    // 1 inside some part
+    std::vector<std::uint32_t> inside;  // bit k: inside part k (0: fluid)
+    std::vector<std::ptrdiff_t> deep;   // solid points that are not ghosts
     std::vector<double> deep_velocity;
-    std::vector<Ghost> ghosts;
+    long ghost_count = 0;
     std::vector<std::ptrdiff_t> fresh;
     PointBox box;  // of the solid points
     ImagePointSystem ghost_system;  // the ghosts' equations
   };
   void PlaceLocation(int c, FlowState* state, PlacementStats* stats);
+  // Among the parts in MASK, for the point X of local spacing H.
+  Intercepts NearestParts(const Eigen::Vector3d& x, std::uint32_t mask, double h) const;
 
   Grid grid_;
   std::vector<TriangleMesh> parts_;

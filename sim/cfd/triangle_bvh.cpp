@@ -98,4 +98,93 @@ NearestPoint TriangleBvh::Nearest(const Eigen::Vector3d& x) const {
   return best;
 }
 
+int TriangleBvh::NearestAll(const Eigen::Vector3d& x, double band, NearestPoint* out, int capacity) const {
+  if (nodes_.empty() || capacity <= 0) return 0;
+  // Every triangle whose closest point is within BAND of the best distance so far (when the list
+  // is full, a nearer one replaces the farthest).
+  struct Candidate {
+    Eigen::Vector3d point;
+    int triangle;
+    double distance;
+  };
+  constexpr int kCandidates = 64;
+  Candidate found[kCandidates];
+  int count = 0;
+  double best = std::numeric_limits<double>::infinity();
+  int stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (std::sqrt(BoxDistanceSquared(x, node.lo, node.hi)) > best + band) continue;
+    if (node.left < 0) {
+      for (int k = node.first; k < node.first + node.count; ++k) {
+        const int t = order_[k];
+        const Eigen::Vector3d q = ClosestPointOnTriangle(x, a_[t], b_[t], c_[t]);
+        const double d = (q - x).norm();
+        if (d > best + band) continue;
+        if (d < best) {
+          best = d;
+          int kept = 0;
+          for (int m = 0; m < count; ++m)
+            if (found[m].distance <= best + band) found[kept++] = found[m];
+          count = kept;
+        }
+        if (count < kCandidates) {
+          found[count++] = {q, t, d};
+          continue;
+        }
+        int farthest = 0;
+        for (int m = 1; m < count; ++m)
+          if (found[m].distance > found[farthest].distance) farthest = m;
+        if (d < found[farthest].distance) found[farthest] = {q, t, d};
+      }
+      continue;
+    }
+    const Node& l = nodes_[node.left];
+    const Node& r = nodes_[node.right];
+    const bool left_first = BoxDistanceSquared(x, l.lo, l.hi) <= BoxDistanceSquared(x, r.lo, r.hi);
+    stack[top++] = left_first ? node.right : node.left;
+    stack[top++] = left_first ? node.left : node.right;
+  }
+  // Nearest first, then by coordinates and triangle, so that the result does not depend on the
+  // traversal. A triangle's point that lies on a nearer candidate's triangle (on their shared edge
+  // or vertex) is not a minimum of the distance over the surface, so it is dropped; the points
+  // several triangles share, where the minimum lies on an edge or a vertex, merge their normals.
+  std::sort(found, found + count, [](const Candidate& p, const Candidate& q) {
+    if (p.distance != q.distance) return p.distance < q.distance;
+    for (int d = 0; d < 3; ++d)
+      if (p.point[d] != q.point[d]) return p.point[d] < q.point[d];
+    return p.triangle < q.triangle;
+  });
+  const double same = 1e-7 * band;
+  auto on_triangle = [&](const Eigen::Vector3d& q, int t) {
+    return (ClosestPointOnTriangle(q, a_[t], b_[t], c_[t]) - q).norm() <= same;
+  };
+  int n = 0;
+  for (int m = 0; m < count; ++m) {
+    int coincident = -1;
+    for (int o = 0; o < n && coincident < 0; ++o)
+      if ((out[o].point - found[m].point).norm() <= same) coincident = o;
+    if (coincident >= 0) {
+      out[coincident].normal += normals_[found[m].triangle];
+      continue;
+    }
+    bool beside = false;
+    for (int o = 0; o < m && !beside; ++o)
+      beside = found[o].distance < found[m].distance - same && on_triangle(found[m].point, found[o].triangle);
+    if (beside || n == capacity) continue;
+    out[n].point = found[m].point;
+    out[n].triangle = found[m].triangle;
+    out[n].distance_m = found[m].distance;
+    out[n].normal = normals_[found[m].triangle];
+    ++n;
+  }
+  for (int o = 0; o < n; ++o) {
+    const double norm = out[o].normal.norm();
+    out[o].normal = norm > 0 ? Eigen::Vector3d(out[o].normal / norm) : normals_[out[o].triangle];
+  }
+  return n;
+}
+
 }  // namespace hoverlab::cfd
