@@ -87,15 +87,19 @@ NearestPoint TriangleBvh::Nearest(const Eigen::Vector3d& x) const {
       }
       continue;
     }
-    // Nearer child last on the stack, so it is searched first.
-    const Node& l = nodes_[node.left];
-    const Node& r = nodes_[node.right];
-    const bool left_first = BoxDistanceSquared(x, l.lo, l.hi) <= BoxDistanceSquared(x, r.lo, r.hi);
-    stack[top++] = left_first ? node.right : node.left;
-    stack[top++] = left_first ? node.left : node.right;
+    PushChildren(node, x, stack, &top);
   }
   best.distance_m = std::sqrt(best_d2);
   return best;
+}
+
+void TriangleBvh::PushChildren(const Node& node, const Eigen::Vector3d& x, int* stack, int* top) const {
+  // Nearer child last on the stack, so it is searched first.
+  const Node& l = nodes_[node.left];
+  const Node& r = nodes_[node.right];
+  const bool left_first = BoxDistanceSquared(x, l.lo, l.hi) <= BoxDistanceSquared(x, r.lo, r.hi);
+  stack[(*top)++] = left_first ? node.right : node.left;
+  stack[(*top)++] = left_first ? node.left : node.right;
 }
 
 int TriangleBvh::NearestAll(const Eigen::Vector3d& x, double band, NearestPoint* out, int capacity) const {
@@ -141,11 +145,7 @@ int TriangleBvh::NearestAll(const Eigen::Vector3d& x, double band, NearestPoint*
       }
       continue;
     }
-    const Node& l = nodes_[node.left];
-    const Node& r = nodes_[node.right];
-    const bool left_first = BoxDistanceSquared(x, l.lo, l.hi) <= BoxDistanceSquared(x, r.lo, r.hi);
-    stack[top++] = left_first ? node.right : node.left;
-    stack[top++] = left_first ? node.left : node.right;
+    PushChildren(node, x, stack, &top);
   }
   // Nearest first, then by coordinates and triangle, so that the result does not depend on the
   // traversal. A triangle's point that lies on a nearer candidate's triangle (on their shared edge

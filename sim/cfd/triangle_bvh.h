@@ -45,6 +45,8 @@ class TriangleBvh {
   int Build(int first, int count);
   std::vector<Eigen::Vector3d> a_, b_, c_, centroid_, normals_;
   std::vector<int> order_;
+  // Pushes an inner NODE's children onto STACK, the nearer to X last (searched first).
+  void PushChildren(const Node& node, const Eigen::Vector3d& x, int* stack, int* top) const;
   std::vector<Node> nodes_;
 };
 
