@@ -31,12 +31,54 @@ WallProbes::WallProbes(const Grid& grid, const FlowState& state, double density_
       density_kg_m3_(density_kg_m3),
       mu_(density_kg_m3 * nu_m2_s) {}
 
+namespace {
+
+// One axis of a trilinear stencil: the lower point, the step to the upper one (0 on an axis of one
+// point) and the weights of the two.
+struct AxisWeights {
+  int lo, step;
+  double w_lo, w_hi;
+};
+
+// Along points C of one axis, BELOW the last at or below x: the arithmetic of TrilinearStencil.
+AxisWeights AlongAxis(const std::vector<double>& c, double x, int below) {
+  if (c.size() == 1) return {0, 0, 1.0, 0.0};
+  const int lo = std::clamp(below, 0, static_cast<int>(c.size()) - 2);
+  const double t = std::clamp((x - c[lo]) / (c[lo + 1] - c[lo]), 0.0, 1.0);
+  return {lo, 1, 1 - t, t};
+}
+
+// Interpolate(TrilinearStencil(...), a) from the three axes: the same weights, products and order.
+double InterpolateAxes(const AxisWeights& ax, const AxisWeights& ay, const AxisWeights& az, const Array3& a) {
+  double v = 0;
+  for (int m = 0; m < 8; ++m) {
+    const int ux = m & 1, uy = (m >> 1) & 1, uz = m >> 2;
+    const double w = (ux ? ax.w_hi : ax.w_lo) * (uy ? ay.w_hi : ay.w_lo) * (uz ? az.w_hi : az.w_lo);
+    if (w != 0) v += w * a(ax.lo + ux * ax.step, ay.lo + uy * ay.step, az.lo + uz * az.step);
+  }
+  return v;
+}
+
+}  // namespace
+
+// The four locations share their axes: along d, velocity component d has the faces and the three
+// others the centres. Each axis's two stencils are found once (a face search serves the centres
+// too, as TrilinearStencil's CELL form says), then combined per location.
 WallProbes::Sample WallProbes::SampleAt(const Eigen::Vector3d& x) const {
   int cell[3];
   FaceCells(locations_, x, cell);  // one search for the four locations
+  AxisWeights face[3], centre[3];
+  for (int d = 0; d < 3; ++d) {
+    face[d] = AlongAxis(locations_[d].coord[d], x[d], cell[d]);
+    const std::vector<double>& c = locations_[3].coord[d];
+    const int i = cell[d];
+    centre[d] = AlongAxis(c, x[d], i >= 0 && i < static_cast<int>(c.size()) && c[i] <= x[d] ? i : i - 1);
+  }
   Sample s;
-  for (int c = 0; c < 3; ++c) s.velocity[c] = Interpolate(TrilinearStencil(locations_[c], x, cell), state_.vel[c]);
-  s.phi = Interpolate(TrilinearStencil(locations_[3], x, cell), state_.phi);
+  s.velocity[0] = InterpolateAxes(face[0], centre[1], centre[2], state_.vel[0]);
+  s.velocity[1] = InterpolateAxes(centre[0], face[1], centre[2], state_.vel[1]);
+  s.velocity[2] = InterpolateAxes(centre[0], centre[1], face[2], state_.vel[2]);
+  s.phi = InterpolateAxes(centre[0], centre[1], centre[2], state_.phi);
   return s;
 }
 
