@@ -1,6 +1,9 @@
 #include "sim/cfd/location_grid.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
 
 namespace hoverlab::cfd {
 
@@ -73,6 +76,29 @@ Stencil TrilinearStencil(const LocationGrid& g, const Eigen::Vector3d& x, const 
 
 void FaceCells(const LocationGrid faces[3], const Eigen::Vector3d& x, int cell[3]) {
   for (int d = 0; d < 3; ++d) cell[d] = LastAtOrBelow(faces[d].coord[d], x[d]);
+}
+
+AxisLocator::AxisLocator(std::vector<double> c) : c_(std::move(c)) {
+  const std::size_t n = c_.size();
+  if (n < 2) return;
+  double smallest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < n; ++i) smallest = std::min(smallest, c_[i + 1] - c_[i]);
+  const double length = c_.back() - c_.front();
+  if (!(smallest > 0) || !(length > 0)) return;  // repeated points: the binary search only
+  const double bins = std::min(std::ceil(2 * length / smallest), 64.0 * static_cast<double>(n));
+  inv_bin_ = bins / length;
+  for (int b = 0; b < static_cast<int>(bins); ++b) guess_.push_back(hoverlab::cfd::LastAtOrBelow(c_, c_.front() + b / inv_bin_));
+}
+
+int AxisLocator::LastAtOrBelow(double x) const {
+  const double s = (x - c_.front()) * inv_bin_;
+  if (!(s >= 0 && s < static_cast<double>(guess_.size()))) return hoverlab::cfd::LastAtOrBelow(c_, x);
+  int i = guess_[static_cast<std::size_t>(s)];
+  // Rounding in the bin index can leave the guess a point off either way.
+  const int last = static_cast<int>(c_.size()) - 1;
+  while (i < last && c_[i + 1] <= x) ++i;
+  while (i >= 0 && c_[i] > x) --i;
+  return i;
 }
 
 double Interpolate(const Stencil& s, const Array3& a) {

@@ -37,4 +37,19 @@ Stencil TrilinearStencil(const LocationGrid& g, const Eigen::Vector3d& x, const 
 void FaceCells(const LocationGrid faces[3], const Eigen::Vector3d& x, int cell[3]);
 double Interpolate(const Stencil& s, const Array3& a);
 
+// The index of the last of increasing points C at or below x (−1 below the first), as
+// std::upper_bound − 1 gives it, in constant time for the probes' many look-ups: uniform bins no
+// wider than half the smallest spacing each hold a guess at most a point or two from the answer.
+// Outside the points (and for NaN) it falls back on the binary search.
+class AxisLocator {
+ public:
+  explicit AxisLocator(std::vector<double> c);
+  int LastAtOrBelow(double x) const;
+
+ private:
+  std::vector<double> c_;
+  double inv_bin_ = 0;
+  std::vector<int> guess_;  // LastAtOrBelow of each bin's lower end
+};
+
 }  // namespace hoverlab::cfd

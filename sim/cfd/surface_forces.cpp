@@ -28,6 +28,7 @@ double LocalCellSize(const Grid& grid, const Eigen::Vector3d& x) {
 WallProbes::WallProbes(const Grid& grid, const FlowState& state, double density_kg_m3, double nu_m2_s)
     : state_(state),
       locations_{LocationGrid(grid, 0), LocationGrid(grid, 1), LocationGrid(grid, 2), LocationGrid(grid, 3)},
+      faces_{AxisLocator(locations_[0].coord[0]), AxisLocator(locations_[1].coord[1]), AxisLocator(locations_[2].coord[2])},
       density_kg_m3_(density_kg_m3),
       mu_(density_kg_m3 * nu_m2_s) {}
 
@@ -65,8 +66,8 @@ double InterpolateAxes(const AxisWeights& ax, const AxisWeights& ay, const AxisW
 // others the centres. Each axis's two stencils are found once (a face search serves the centres
 // too, as TrilinearStencil's CELL form says), then combined per location.
 WallProbes::Sample WallProbes::SampleAt(const Eigen::Vector3d& x) const {
-  int cell[3];
-  FaceCells(locations_, x, cell);  // one search for the four locations
+  int cell[3];  // as FaceCells gives it: one search for the four locations
+  for (int d = 0; d < 3; ++d) cell[d] = faces_[d].LastAtOrBelow(x[d]);
   AxisWeights face[3], centre[3];
   for (int d = 0; d < 3; ++d) {
     face[d] = AlongAxis(locations_[d].coord[d], x[d], cell[d]);

@@ -56,6 +56,7 @@ class WallProbes {
 
   const FlowState& state_;
   LocationGrid locations_[4];
+  AxisLocator faces_[3];  // the faces of each axis, for the one search of a sample's cell
   double density_kg_m3_, mu_;
 };
 

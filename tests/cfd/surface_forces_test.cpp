@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -25,6 +26,20 @@ Eigen::Vector3d StokesVelocity(const Eigen::Vector3d& x, double a) {
   return u;
 }
 double StokesPressure(const Eigen::Vector3d& x, double a, double nu) { return -1.5 * nu * a * x.x() / std::pow(x.norm(), 3); }
+
+// The probes' constant-time search must give what the binary search gives, for every x: on the
+// points, between them, a rounding away from them, outside and NaN, on a strongly stretched axis.
+TEST(AxisLocatorTest, AgreesWithTheBinarySearchEverywhere) {
+  std::vector<double> c = {-1.0};
+  for (int i = 1; i < 40; ++i) c.push_back(c.back() + 1e-3 * std::pow(1.3, std::abs(i - 20)));
+  const AxisLocator locator(c);
+  auto expected = [&](double x) { return static_cast<int>(std::upper_bound(c.begin(), c.end(), x) - c.begin()) - 1; };
+  std::vector<double> xs = {std::nan(""), -1e9, 1e9, c.front() - 1e-12, c.back() + 1e-12};
+  for (const double p : c)
+    for (const double x : {p, std::nextafter(p, -1e9), std::nextafter(p, 1e9)}) xs.push_back(x);
+  for (int s = 0; s <= 10000; ++s) xs.push_back(c.front() - 0.01 + (c.back() - c.front() + 0.02) * s / 10000);
+  for (const double x : xs) EXPECT_EQ(locator.LastAtOrBelow(x), expected(x)) << "x = " << x;
+}
 
 TEST(SurfaceForcesTest, StokesFlowGivesStokesDragAndItsPressureShare) {
   const double a = 0.5, nu = 1.0;
