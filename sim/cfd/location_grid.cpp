@@ -87,10 +87,12 @@ AxisLocator::AxisLocator(std::vector<double> c) : c_(std::move(c)) {
   if (!(smallest > 0) || !(length > 0)) return;  // repeated points: the binary search only
   const double bins = std::min(std::ceil(2 * length / smallest), 64.0 * static_cast<double>(n));
   inv_bin_ = bins / length;
-  for (int b = 0; b < static_cast<int>(bins); ++b) guess_.push_back(hoverlab::cfd::LastAtOrBelow(c_, c_.front() + b / inv_bin_));
+  for (int b = 0; b < static_cast<int>(bins); ++b)
+    guess_.push_back(hoverlab::cfd::LastAtOrBelow(c_, c_.front() + b / inv_bin_));
 }
 
 int AxisLocator::LastAtOrBelow(double x) const {
+  if (guess_.empty()) return hoverlab::cfd::LastAtOrBelow(c_, x);
   const double s = (x - c_.front()) * inv_bin_;
   if (!(s >= 0 && s < static_cast<double>(guess_.size()))) return hoverlab::cfd::LastAtOrBelow(c_, x);
   int i = guess_[static_cast<std::size_t>(s)];

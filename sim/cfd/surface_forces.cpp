@@ -28,7 +28,8 @@ double LocalCellSize(const Grid& grid, const Eigen::Vector3d& x) {
 WallProbes::WallProbes(const Grid& grid, const FlowState& state, double density_kg_m3, double nu_m2_s)
     : state_(state),
       locations_{LocationGrid(grid, 0), LocationGrid(grid, 1), LocationGrid(grid, 2), LocationGrid(grid, 3)},
-      faces_{AxisLocator(locations_[0].coord[0]), AxisLocator(locations_[1].coord[1]), AxisLocator(locations_[2].coord[2])},
+      faces_{AxisLocator(locations_[0].coord[0]), AxisLocator(locations_[1].coord[1]),
+             AxisLocator(locations_[2].coord[2])},
       density_kg_m3_(density_kg_m3),
       mu_(density_kg_m3 * nu_m2_s) {}
 
