@@ -31,24 +31,6 @@ void ForPlane(const Array3& array, int d, int fixed, Fn fn) {
     }
 }
 
-// ForPlane for an FN that writes only its own point: rows in parallel where the plane is large
-// (a plane across x touches a cache line per point).
-template <typename Fn>
-void ForPlaneInParallel(const Array3& array, int d, int fixed, Fn fn) {
-  int t1, t2;
-  Tangents(d, &t1, &t2);
-  const int n1 = array.n(t1), n2 = array.n(t2);
-#pragma omp parallel for schedule(static) if (static_cast<long>(n1) * n2 >= kParallelCells / 2)
-  for (int b = 0; b < n2; ++b)
-    for (int a = 0; a < n1; ++a) {
-      int idx[3];
-      idx[d] = fixed;
-      idx[t1] = a;
-      idx[t2] = b;
-      fn(idx[0], idx[1], idx[2]);
-    }
-}
-
 // Calls fn(index) for every point of a plane of ARRAY: coordinate d fixed at FIXED, the others
 // over [0, extent); raw indices, since ghost filling runs twice a step over every boundary.
 template <typename Fn>
@@ -133,8 +115,7 @@ void SetBoundaryNormalVelocity(const Grid& grid, const Boundaries& bc, double t_
     const FaceBoundary& fb = bc.face[f];
     if (fb.type == BoundaryType::kPeriodic || fb.type == BoundaryType::kOutflow) continue;
     const int d = f / 2, fixed = f % 2 == 0 ? 0 : grid.n(d);
-    ForPlaneInParallel(vel[d], d, fixed,
-                       [&](int i, int j, int k) { vel[d](i, j, k) = PrescribedNormal(grid, fb, f, t_s, i, j, k); });
+    ForPlane(vel[d], d, fixed, [&](int i, int j, int k) { vel[d](i, j, k) = PrescribedNormal(grid, fb, f, t_s, i, j, k); });
   }
 }
 

@@ -27,35 +27,43 @@ Eigen::Vector3d WallPressureForceOnFluid(const Grid& grid, const Boundaries& bc,
 
 Eigen::Vector3d FluidMomentum(const Grid& grid, const FlowState& state, const std::vector<std::uint8_t>* solid[3],
                               double rho) {
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();
-  for (int c = 0; c < 3; ++c) {
+  // The range of each component's points and their extent along each axis: the gap between
+  // centres along the component, the width across.
+  int lo[3][3], hi[3][3];
+  std::vector<double> extent[3][3];
+  for (int c = 0; c < 3; ++c)
+    for (int d = 0; d < 3; ++d) {
+      lo[c][d] = d == c ? FirstUpdatedFace(grid.axis[c]) : 0;  // boundary faces of a bounded axis carry no volume
+      hi[c][d] = grid.n(d);
+      for (int i = 0; i < hi[c][d]; ++i) extent[c][d].push_back(d == c ? grid.axis[d].gap(i) : grid.axis[d].width(i));
+    }
+  // The planes of the three components in one parallel loop (a fork and a barrier can each cost a
+  // time slice on shared cores), each plane summed in row order and the planes added in plane
+  // order: the sum does not depend on the thread count.
+  const int nz = grid.n(2);
+  std::vector<double> plane(3 * static_cast<std::size_t>(nz), 0.0);
+#pragma omp parallel for schedule(static) if (grid.cells() >= kParallelCells)
+  for (int ck = 0; ck < 3 * nz; ++ck) {
+    const int c = ck / nz, k = ck % nz;
+    if (k < lo[c][2]) continue;
     const Array3& u = state.vel[c];
     const std::uint8_t* is_solid = solid[c]->data();
-    int lo[3] = {0, 0, 0}, hi[3] = {grid.n(0), grid.n(1), grid.n(2)};
-    lo[c] = FirstUpdatedFace(grid.axis[c]);  // boundary faces of a bounded axis carry no volume
-    // The extent of a point along each axis: the gap between centres along c, the width across.
-    std::vector<double> extent[3];
-    for (int d = 0; d < 3; ++d)
-      for (int i = 0; i < hi[d]; ++i) extent[d].push_back(d == c ? grid.axis[d].gap(i) : grid.axis[d].width(i));
-    // The planes in parallel, each summed in row order, the planes added in plane order: the sum
-    // does not depend on the thread count.
-    std::vector<double> plane(hi[2]);
-#pragma omp parallel for schedule(static) if (grid.cells() >= kParallelCells)
-    for (int k = lo[2]; k < hi[2]; ++k) {
-      double sum = 0;
-      for (int j = lo[1]; j < hi[1]; ++j) {
-        const std::ptrdiff_t row = u.index(0, j, k);
-        const double* ur = u.data() + row;
-        const std::uint8_t* sr = is_solid + row;
-        const double* ex = extent[0].data();
-        const double ey = extent[1][j], ez = extent[2][k];
-#pragma omp simd reduction(+ : sum)
-        for (int i = lo[0]; i < hi[0]; ++i) sum += sr[i] ? 0.0 : ur[i] * (ex[i] * ey * ez);
-      }
-      plane[k] = sum;
-    }
+    const double* ex = extent[c][0].data();
     double sum = 0;
-    for (int k = lo[2]; k < hi[2]; ++k) sum += plane[k];
+    for (int j = lo[c][1]; j < hi[c][1]; ++j) {
+      const std::ptrdiff_t row = u.index(0, j, k);
+      const double* ur = u.data() + row;
+      const std::uint8_t* sr = is_solid + row;
+      const double ey = extent[c][1][j], ez = extent[c][2][k];
+#pragma omp simd reduction(+ : sum)
+      for (int i = lo[c][0]; i < hi[c][0]; ++i) sum += sr[i] ? 0.0 : ur[i] * (ex[i] * ey * ez);
+    }
+    plane[ck] = sum;
+  }
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  for (int c = 0; c < 3; ++c) {
+    double sum = 0;
+    for (int k = lo[c][2]; k < hi[c][2]; ++k) sum += plane[static_cast<std::size_t>(c) * nz + k];
     p[c] = rho * sum;
   }
   return p;
