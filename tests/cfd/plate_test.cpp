@@ -14,30 +14,57 @@
 // the plate and the walls, and its momentum stays −ρ V_plate U_plate (constant once the plate
 // runs at U), so the force the discrete plate exerts is the walls' pressure force on the fluid.
 //
-// Measured at the moth's resolution (c/h = 8, two cells thick: t/c = 0.25; 2026-12-12, ≈ 5 min on
-// one loaded core), means over chords 2–3, surface integral (control volume) [Dickinson]:
+// Measured at the moth's resolution (c/h = 8, two cells thick: t/c = 0.25; 2026-12-13, ≈ 1 min
+// per angle on one core), means over chords 2–3, surface integral (control volume) [Dickinson]:
 //   α = 20°: C_L 0.81 (1.20) [1.14], C_D 0.61 (0.61) [0.59];
-//   α = 45°: C_L 1.17 (1.21) [1.81], C_D 1.52 (1.75) [1.70].
-// With the surface integral at the triangle centroids only (before moving_surface_forces.h
-// subdivided them): 20°: C_L 0.73; 45°: C_L 1.23, C_D 1.58; at 128 steps per chord 1.30 (1.28),
-// C_D 1.64 (1.81), so the time step is converged to ≈ 6 %; at 32 or 48 steps per chord (the plate
-// moving h/4 or h/6 per step) C_L 0.65 (0.56) and 0.68 (0.61), C_D 1.00 (1.04): half the force.
+//   α = 45°: C_L 1.17 (1.21) [1.81], C_D 1.52 (1.75) [1.70];
+// at 32 steps per chord (the plate moving h/4 per step) 20°: C_L 0.61 (0.84), C_D 0.57 (0.60);
+// 45°: C_L 0.59 (0.56), C_D 0.95 (1.04): half the force at 45°, the lift only at 20°. Earlier
+// (surface integral at the triangle centroids only): 45° at 128 steps per chord 1.30 (1.28),
+// C_D 1.64 (1.81); at 48, 0.68 (0.61).
 // The force oscillates at the rate the plate crosses grid lines (±35 % of the mean at 64 steps
-// per chord, its peaks near Dickinson's values), and the mean of that oscillation falls with the
-// step; the moth's hover lift does not (400, 600 and 800 steps per wingbeat agree to 4 %).
-// So at this resolution the drag is right; the lift at 20° is right in the flow (control volume)
-// while the surface integral misses 30 % of it (its probes sit 1.5 and 3 h out, where the
-// pressure jump across the plate, smeared through the plate's interior by the projection, has
-// partly decayed); the lift at 45° is a third short in the flow itself. This test asserts the
-// issue's criterion and fails on those lifts until thin plates are resolved better.
+// per chord, its peaks near Dickinson's values); the moth's hover lift does not depend on the step
+// (400, 600 and 800 steps per wingbeat agree to 4 %).
+//
+// What the loss of force with the step is not (45°, 32 against 64 steps per chord, by the
+// settings below and by experiments on the solver that were not kept):
+// - a leak through the plate: the mean |flux| through its mid-surface is 0.05 U at 32 and 0.06 U
+//   at 64 steps per chord, the slip on its faces 0.08 U at both (printed by every run);
+// - the projection's kick near the wall: dt |∇φ| on the first layer of fluid points is 0.031 U
+//   at 32 and 0.016 U at 64 steps per chord, proportional to dt, as the physical pressure gradient;
+// - Adams–Bashforth 2 (forward Euler everywhere: C_L 0.52 / 1.24); the intermediate velocity's
+//   boundary condition (ghosts making u* meet u_wall + dt ∇φⁿ at the wall: 0.59 / 1.15); the
+//   divergence of the cells inside the plate (left out of the Poisson source: 0.56 / 1.04); the two
+//   faces coupling through the image points' stencils (none does at two cells thick); the fresh
+//   points' value (u_wall, λ = 0: 0.59; the old ghost value kept: 0.57 / 1.16; default 0.59 / 1.17);
+// - thickness: three cells thick, 1.00 (1.04) at 64 steps per chord.
+// Repeating the projection after re-imposing the ghost values does not converge (each repeat
+// leaves the same maximum divergence, ≈ 1.3 U/h, independent of the step); two projections per
+// step: 1.26 (1.31) at 64. The pressure-increment form (incremental_pressure) gives 1.42 (1.51),
+// C_D 1.68 (1.88) at 64 but 0.63 (0.63) at 32, and diverges within 30–40 steps for the plate at
+// rest in a stream (grid_speed 0) and for the moth (body at rest), so moving bodies keep the
+// non-incremental form. What the loss does follow is the plate's speed through the grid at a
+// fixed step: at 32 steps per chord, grid_speed 0 / 0.5 / 0.75 / 0.99 / 1 (closed box) gives
+// C_L 0.82 / 0.96 / 0.80 / 0.62 / 0.59; at 64, 0.91 / 1.09 / – / – / 1.17 (the plate in a stream
+// starts impulsively, so grid_speed 0 and 1 differ in their start too). And the fresh points
+// carry much of the momentum balance: given the flow one cell out (λ = 1) instead of the wall's
+// velocity, C_L at 32 steps per chord is 1.08 by the surface integral but 1.63 by the walls.
+// The cause is not found yet; the remaining suspects are the treatment of points that change
+// side (fresh and dead points' momentum, the history of the points around them), and the
+// reference itself (Dickinson's fits are for a revolving wing with an attached leading-edge
+// vortex; a translating plate loses part of it after 2–3 chords).
+// This test asserts the criterion and fails on those lifts until thin plates are resolved
+// better.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <numbers>
 #include <vector>
 
+#include "sim/cfd/location_grid.h"
 #include "sim/cfd/momentum_balance.h"
 #include "sim/cfd/moving_body.h"
 #include "sim/cfd/moving_surface_forces.h"
@@ -60,12 +87,67 @@ struct PlateSettings {
   double reynolds = 200;
   double travel_chords = 3;
   double steps_per_chord = 64;  // the plate moves h/8 per step (CFL ≈ 0.3–0.35 measured)
+  // The plate moves through the grid at grid_speed·U in a uniform stream of (1 − grid_speed)·U
+  // (inflow at x_min, convective outflow at x_max, the side walls sliding with the stream), so the
+  // relative motion stays U while the displacement per step changes. 1: the closed box at rest
+  // and the ramped start below; < 1: the stream starts impulsively and the plate moves steadily.
+  double grid_speed = 1;
+  bool incremental_pressure = false;  // as moving bodies run (moth_flow.h: ForMovingBodies)
+  bool trace = false;                 // print every sample of the window
 };
+
+// For sweeps by hand, the environment may override the settings: PLATE_ALPHA (degrees; runs that
+// angle only), PLATE_STEPS (per chord), PLATE_GRID_SPEED, PLATE_INCREMENTAL (0/1),
+// PLATE_THICKNESS (cells), PLATE_TRAVEL (chords; the window is the last chord), PLATE_TRACE.
+PlateSettings FromEnvironment(PlateSettings s) {
+  auto number = [](const char* name, double fallback) {
+    const char* v = std::getenv(name);
+    return v != nullptr ? std::atof(v) : fallback;
+  };
+  s.steps_per_chord = number("PLATE_STEPS", s.steps_per_chord);
+  s.grid_speed = number("PLATE_GRID_SPEED", s.grid_speed);
+  s.incremental_pressure = number("PLATE_INCREMENTAL", s.incremental_pressure ? 1 : 0) != 0;
+  s.thickness_cells = number("PLATE_THICKNESS", s.thickness_cells);
+  s.travel_chords = number("PLATE_TRAVEL", s.travel_chords);
+  s.trace = std::getenv("PLATE_TRACE") != nullptr;
+  return s;
+}
 
 struct PlateCoefficients {
   double lift = 0, drag = 0;              // surface integral
   double lift_walls = 0, drag_walls = 0;  // the walls' pressure (control volume)
+  // Window means, relative to U, over the plate's two large faces: |flux| through the plate's
+  // mid-surface relative to the plate (a leak), and |u − u_plate| on the surface (the slip left
+  // after the projection), velocities interpolated trilinearly.
+  double midplane_flux = 0, surface_slip = 0;
 };
+
+// The leak and slip of PlateCoefficients at the current step.
+void MeasureLeakAndSlip(const Grid& grid, const FlowState& state, const TriangleMesh& surface,
+                        const Eigen::Vector3d& plate_normal, const Eigen::Vector3d& plate_velocity,
+                        double half_thickness, double* flux, double* slip) {
+  const LocationGrid locations[3] = {LocationGrid(grid, 0), LocationGrid(grid, 1), LocationGrid(grid, 2)};
+  auto velocity = [&](const Eigen::Vector3d& x) {
+    Eigen::Vector3d u;
+    for (int c = 0; c < 3; ++c) u[c] = Interpolate(TrilinearStencil(locations[c], x), state.vel[c]);
+    return u;
+  };
+  double area = 0;
+  *flux = *slip = 0;
+  for (const Eigen::Vector3i& t : surface.triangles) {
+    const Eigen::Vector3d a = surface.vertices[t[0]], b = surface.vertices[t[1]], c = surface.vertices[t[2]];
+    const Eigen::Vector3d twice_area = (b - a).cross(c - a);
+    const Eigen::Vector3d n = twice_area.normalized();
+    if (std::abs(n.dot(plate_normal)) < 0.99) continue;  // an edge face
+    const double da = 0.5 * twice_area.norm();
+    const Eigen::Vector3d centroid = (a + b + c) / 3;
+    *flux += da * std::abs((velocity(centroid - half_thickness * n) - plate_velocity).dot(n));
+    *slip += da * (velocity(centroid) - plate_velocity).norm();
+    area += da;
+  }
+  *flux /= area;
+  *slip /= area;
+}
 
 // A fine uniform band around the path of the plate and geometric growth to walls 8 c away.
 Axis PlateAxis(double fine_min, double fine_max, double h, double wall) {
@@ -102,13 +184,21 @@ PlateCoefficients RunTranslatingPlate(const PlateSettings& s) {
   grid.axis[1] = PlateAxis(-0.5 * b - 0.75 * c, 0.5 * b + 0.75 * c, h, 8 * c);
   grid.axis[2] = PlateAxis(-1.0 * c, 1.0 * c, h, 8 * c);
   Boundaries bc;  // closed box at rest
+  const bool in_stream = s.grid_speed < 1;
+  const double stream = (1 - s.grid_speed) * U;
+  if (in_stream) {
+    bc.face[0].type = BoundaryType::kInflow;
+    bc.face[0].velocity_m_s = Eigen::Vector3d(stream, 0, 0);
+    bc.face[1].type = BoundaryType::kOutflow;
+    for (int f = 2; f < 6; ++f) bc.face[f].velocity_m_s = Eigen::Vector3d(stream, 0, 0);
+  }
   CfdOptions options;
   options.density_kg_m3 = rho;
   options.kinematic_viscosity_m2_s = nu;
   options.dt_s = c / (U * s.steps_per_chord);
   options.reference_velocity_m_s = U;
   options.divergence_tolerance = 1e-7;
-  options.incremental_pressure = false;  // as moving bodies run (moth_flow.h: ForMovingBodies)
+  options.incremental_pressure = s.incremental_pressure;
   options.Check(grid);
   FlowSolver solver(grid, bc, options);
   MovingGhostCells ib(grid, {PlateMesh(c, b, s.thickness_cells * grid.min_width())});
@@ -135,11 +225,17 @@ PlateCoefficients RunTranslatingPlate(const PlateSettings& s) {
       x = U * (t - ramp / 2);
     }
     m.origin_m = Eigen::Vector3d(1.5 * c - x, -0.5 * b, 0);
+    if (in_stream) {  // steady, from x = 0.5 c + 1.5 c·grid_speed
+      m.origin_m = Eigen::Vector3d(0.5 * c + s.grid_speed * (1.5 * c - U * t), -0.5 * b, 0);
+      m.velocity_m_s = Eigen::Vector3d(-s.grid_speed * U, 0, 0);
+      return m;
+    }
     m.velocity_m_s = Eigen::Vector3d(-v, 0, 0);
     m.acceleration_m_s2 = Eigen::Vector3d(-a, 0, 0);
     return m;
   };
   ib.Place({motion(0)}, nullptr);
+  if (in_stream) solver.state().vel[0].Fill(stream);
   solver.Project();
   const double q_area = 0.5 * rho * U * U * c * b;
   PlateCoefficients sum;
@@ -151,7 +247,7 @@ PlateCoefficients RunTranslatingPlate(const PlateSettings& s) {
     const StepStats st = solver.Step();
     EXPECT_TRUE(st.finite);
     const double travel = U * (t_next - ramp / 2) / c;
-    if (travel < 2 || travel > 3) continue;
+    if (travel < s.travel_chords - 1 || travel > s.travel_chords) continue;
     const SurfaceForces f = ComputeMovingSurfaceForces(grid, solver.state(), ib.surfaces_in_lab(), ib.motions(), rho,
                                                        nu, Eigen::Vector3d::Zero())[0];
     const Eigen::Vector3d walls = WallPressureForceOnFluid(grid, bc, solver.state(), rho);
@@ -161,19 +257,31 @@ PlateCoefficients RunTranslatingPlate(const PlateSettings& s) {
     sum.lift_walls += walls.z() / q_area;
     sum.drag_walls += walls.x() / q_area;
     ++samples;
+    double flux = 0, slip = 0;
+    MeasureLeakAndSlip(grid, solver.state(), ib.surfaces_in_lab()[0], rotation.col(2), motion(t_next).velocity_m_s,
+                       0.5 * s.thickness_cells * grid.min_width(), &flux, &slip);
+    sum.midplane_flux += flux;
+    sum.surface_slip += slip;
+    if (s.trace)
+      std::printf("travel %.3f C_L %.3f (walls %.3f) C_D %.3f CFL %.3f leak %.4f slip %.4f\n", travel,
+                  f.force_N.z() / q_area, walls.z() / q_area, f.force_N.x() / q_area, st.cfl, flux, slip);
   }
   sum.lift /= samples, sum.drag /= samples, sum.lift_walls /= samples, sum.drag_walls /= samples;
+  sum.midplane_flux /= samples, sum.surface_slip /= samples;
   std::printf(
-      "plate alpha %.0f deg, c/h %d, %.1f cells thick, Re %.0f: C_L %.3f (walls %.3f), C_D %.3f (walls %.3f); "
-      "Dickinson 1999: C_L %.3f, C_D %.3f\n",
-      s.alpha_deg, s.cells_per_chord, s.thickness_cells, s.reynolds, sum.lift, sum.lift_walls, sum.drag, sum.drag_walls,
-      DickinsonLift(s.alpha_deg), DickinsonDrag(s.alpha_deg));
+      "plate alpha %.0f deg, c/h %d, %.1f cells thick, Re %.0f, %.0f steps/chord, grid speed %.2f U, %s: "
+      "C_L %.3f (walls %.3f), C_D %.3f (walls %.3f); leak %.4f U, slip %.4f U; Dickinson 1999: C_L %.3f, C_D %.3f\n",
+      s.alpha_deg, s.cells_per_chord, s.thickness_cells, s.reynolds, s.steps_per_chord, s.grid_speed,
+      s.incremental_pressure ? "incremental" : "non-incremental", sum.lift, sum.lift_walls, sum.drag, sum.drag_walls,
+      sum.midplane_flux, sum.surface_slip, DickinsonLift(s.alpha_deg), DickinsonDrag(s.alpha_deg));
   return sum;
 }
 
 TEST(PlateTest, TranslatingPlateAtTheMothResolutionMatchesDickinson1999) {
-  for (double alpha : {20.0, 45.0}) {
-    PlateSettings s;
+  std::vector<double> alphas = {20.0, 45.0};
+  if (std::getenv("PLATE_ALPHA")) alphas = {std::atof(std::getenv("PLATE_ALPHA"))};
+  for (double alpha : alphas) {
+    PlateSettings s = FromEnvironment({});
     s.alpha_deg = alpha;
     const PlateCoefficients m = RunTranslatingPlate(s);
     const double lift = DickinsonLift(alpha), drag = DickinsonDrag(alpha);
