@@ -41,14 +41,19 @@
 // Repeating the projection after re-imposing the ghost values does not converge (each repeat
 // leaves the same maximum divergence, ≈ 1.3 U/h, independent of the step); two projections per
 // step: 1.26 (1.31) at 64. The pressure-increment form (incremental_pressure) gives 1.42 (1.51),
-// C_D 1.68 (1.88) at 64 but 0.63 (0.63) at 32, and diverges within 30–40 steps for the plate at
-// rest in a stream (grid_speed 0) and for the moth (body at rest), so moving bodies keep the
-// non-incremental form. What the loss does follow is the plate's speed through the grid at a
-// fixed step: at 32 steps per chord, grid_speed 0 / 0.5 / 0.75 / 0.99 / 1 (closed box) gives
-// C_L 0.82 / 0.96 / 0.80 / 0.62 / 0.59; at 64, 0.91 / 1.09 / – / – / 1.17 (the plate in a stream
-// starts impulsively, so grid_speed 0 and 1 differ in their start too). And the fresh points
-// carry much of the momentum balance: given the flow one cell out (λ = 1) instead of the wall's
+// C_D 1.68 (1.88) at 64 but 0.63 (0.63) at 32, overshoots at 20° (C_L 1.64 (2.45), C_D 0.93
+// (0.96), slip 0.17 U), and diverges within 30–40 steps for the plate at rest in a stream
+// (grid_speed 0) and for the moth (body at rest), so moving bodies keep the non-incremental form.
+// What the loss does follow is the plate's speed through the grid at a fixed step: at 32 steps
+// per chord, grid_speed 0 / 0.5 / 0.75 / 0.99 / 1 (closed box) gives C_L 0.82 / 0.96 / 0.80 /
+// 0.62 / 0.59; at 64, 0.91 / 1.09 / – / – / 1.17 (the plate in a stream starts impulsively, so
+// grid_speed 0 and 1 differ in their start too). And the fresh points carry much of the momentum
+// balance: given the flow one cell out (λ = 1) instead of the wall's
 // velocity, C_L at 32 steps per chord is 1.08 by the surface integral but 1.63 by the walls.
+// The force reaches the fluid largely through the ghost values: the projection changes them by
+// dt |∇φ| (mean 0.048 U at 64 and 0.068 U at 32 steps per chord; the pressure jump across the
+// plate lives in its interior), and re-imposing them each step puts that momentum back, which is
+// of the order of the whole force; that change does not double when the step does.
 // The cause is not found yet; the remaining suspects are the treatment of points that change
 // side (fresh and dead points' momentum, the history of the points around them), and the
 // reference itself (Dickinson's fits are for a revolving wing with an attached leading-edge
