@@ -19,9 +19,12 @@
 //   α = 20°: C_L 0.81 (1.20) [1.14], C_D 0.61 (0.61) [0.59];
 //   α = 45°: C_L 1.17 (1.21) [1.81], C_D 1.52 (1.75) [1.70];
 // at 32 steps per chord (the plate moving h/4 per step) 20°: C_L 0.61 (0.84), C_D 0.57 (0.60);
-// 45°: C_L 0.59 (0.56), C_D 0.95 (1.04): half the force at 45°, the lift only at 20°. Earlier
-// (surface integral at the triangle centroids only): 45° at 128 steps per chord 1.30 (1.28),
-// C_D 1.64 (1.81); at 48, 0.68 (0.61).
+// 45°: C_L 0.59 (0.56), C_D 0.95 (1.04): half the force at 45°, the lift only at 20°; at 128
+// steps per chord 45°: C_L 1.24 (1.28), C_D 1.57 (1.81). Earlier (surface integral at the triangle
+// centroids only) 48 steps per chord gave 0.68 (0.61). So the force is converged in the step to
+// ≈ 6 % from 64 steps per chord on, and the lift at 45° stays a third short of Dickinson's there:
+// the deficit is not a time-step error; the collapse at 32–48 steps per chord (the plate moving
+// h/4–h/6 per step, CFL ≈ 0.5–0.8) is a separate, threshold-like failure.
 // The force oscillates at the rate the plate crosses grid lines (±35 % of the mean at 64 steps
 // per chord, its peaks near Dickinson's values); the moth's hover lift does not depend on the step
 // (400, 600 and 800 steps per wingbeat agree to 4 %).
