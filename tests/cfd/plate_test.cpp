@@ -24,7 +24,13 @@
 // centroids only) 48 steps per chord gave 0.68 (0.61). So the force is converged in the step to
 // ≈ 6 % from 64 steps per chord on, and the lift at 45° stays a third short of Dickinson's there:
 // the deficit is not a time-step error; the collapse at 32–48 steps per chord (the plate moving
-// h/4–h/6 per step, CFL ≈ 0.5–0.8) is a separate, threshold-like failure.
+// h/4–h/6 per step) is a separate, threshold-like failure, and not one of the CFL number (its
+// maximum over the window is 0.32–0.42 at 48 steps per chord, 0.35–0.36 at 64, 0.46–0.49 at 32).
+// It starts right after the ramp: through the ramp (the added-mass peak, C_L ≈ 4.2 at 48 and 4.6
+// at 64 steps per chord) the runs agree; by 0.33 chords of travel C_D is 1.0 against 1.4, and at
+// 1–1.5 chords C_L is 1.11–1.14 against 1.67–1.77 (Dickinson's 1.81), sampled at the same
+// positions of the plate on the grid. So the circulation the plate builds (its leading-edge
+// vortex) is what the larger step loses.
 // The force oscillates at the rate the plate crosses grid lines (±35 % of the mean at 64 steps
 // per chord, its peaks near Dickinson's values); the moth's hover lift does not depend on the step
 // (400, 600 and 800 steps per wingbeat agree to 4 %).
