@@ -30,7 +30,15 @@
 // at 64 steps per chord) the runs agree; by 0.33 chords of travel C_D is 1.0 against 1.4, and at
 // 1–1.5 chords C_L is 1.11–1.14 against 1.67–1.77 (Dickinson's 1.81), sampled at the same
 // positions of the plate on the grid. So the circulation the plate builds (its leading-edge
-// vortex) is what the larger step loses.
+// vortex) is what the larger step loses. And the collapse belongs to the plate two cells thick:
+//   thickness (cells)        2.0           2.5           3.0
+//   32 steps per chord   0.59 (0.56)   1.01 (1.06)   0.96 (0.99)    C_L, 45°
+//   64 steps per chord   1.17 (1.21)   1.09 (1.16)   1.00 (1.04)
+// (C_D 0.95 / 1.43 / 1.42 at 32, 1.52 / 1.46 / 1.40 at 64): from 2.5 cells on, the force changes
+// by < 10 % when the step halves, as it does for the plate at rest in a stream, while a thicker
+// plate carries less lift (a blunter body: t/c 0.31–0.38). Two cells is the threshold below which
+// the ghost-cell plate fails at the larger steps; a zero-thickness (two-sided ghost) wing is the
+// issue's remedy and is not done here.
 // The force oscillates at the rate the plate crosses grid lines (±35 % of the mean at 64 steps
 // per chord, its peaks near Dickinson's values); the moth's hover lift does not depend on the step
 // (400, 600 and 800 steps per wingbeat agree to 4 %).
@@ -46,7 +54,6 @@
 //   divergence of the cells inside the plate (left out of the Poisson source: 0.56 / 1.04); the two
 //   faces coupling through the image points' stencils (none does at two cells thick); the fresh
 //   points' value (u_wall, λ = 0: 0.59; the old ghost value kept: 0.57 / 1.16; default 0.59 / 1.17);
-// - thickness: three cells thick, 1.00 (1.04) at 64 steps per chord.
 // Repeating the projection after re-imposing the ghost values does not converge (each repeat
 // leaves the same maximum divergence, ≈ 1.3 U/h, independent of the step); two projections per
 // step: 1.26 (1.31) at 64. The pressure-increment form (incremental_pressure) gives 1.42 (1.51),
