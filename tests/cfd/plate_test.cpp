@@ -34,11 +34,13 @@
 //   thickness (cells)        2.0           2.5           3.0
 //   32 steps per chord   0.59 (0.56)   1.01 (1.06)   0.96 (0.99)    C_L, 45°
 //   64 steps per chord   1.17 (1.21)   1.09 (1.16)   1.00 (1.04)
-// (C_D 0.95 / 1.43 / 1.42 at 32, 1.52 / 1.46 / 1.40 at 64): from 2.5 cells on, the force changes
-// by < 10 % when the step halves, as it does for the plate at rest in a stream, while a thicker
-// plate carries less lift (a blunter body: t/c 0.31–0.38). Two cells is the threshold below which
-// the ghost-cell plate fails at the larger steps; a zero-thickness (two-sided ghost) wing is the
-// issue's remedy and is not done here.
+// (C_D 0.95 / 1.43 / 1.42 at 32, 1.52 / 1.46 / 1.40 at 64): from 2.5 cells on, the force at 45°
+// changes by 4–8 % when the step halves (11 % for the plate at rest in a stream), while a
+// thicker plate carries less lift (a blunter body: t/c 0.31–0.38). At 20° and 2.5 cells: C_L
+// 0.82 (0.90) and 0.95 (1.05), C_D 0.82 (0.98) and 0.84 (0.99) at 32 and 64 steps per chord, so
+// the thicker plate's drag is 40–65 % high: thickening the wing is no remedy. Two cells is the
+// thickness at which the ghost-cell plate fails at the larger steps; a zero-thickness
+// (two-sided ghost) wing is the remedy and is not done here.
 // The force oscillates at the rate the plate crosses grid lines (±35 % of the mean at 64 steps
 // per chord, its peaks near Dickinson's values); the moth's hover lift does not depend on the step
 // (400, 600 and 800 steps per wingbeat agree to 4 %).
