@@ -120,13 +120,14 @@ struct PlateSettings {
 };
 
 // For sweeps by hand, the environment may override the settings: PLATE_ALPHA (degrees; runs that
-// angle only), PLATE_STEPS (per chord), PLATE_GRID_SPEED, PLATE_INCREMENTAL (0/1),
+// angle only), PLATE_CELLS (per chord), PLATE_STEPS (per chord), PLATE_GRID_SPEED, PLATE_INCREMENTAL (0/1),
 // PLATE_THICKNESS (cells), PLATE_TRAVEL (chords; the window is the last chord), PLATE_TRACE.
 PlateSettings FromEnvironment(PlateSettings s) {
   auto number = [](const char* name, double fallback) {
     const char* v = std::getenv(name);
     return v != nullptr ? std::atof(v) : fallback;
   };
+  s.cells_per_chord = static_cast<int>(number("PLATE_CELLS", s.cells_per_chord));
   s.steps_per_chord = number("PLATE_STEPS", s.steps_per_chord);
   s.grid_speed = number("PLATE_GRID_SPEED", s.grid_speed);
   s.incremental_pressure = number("PLATE_INCREMENTAL", s.incremental_pressure ? 1 : 0) != 0;
@@ -298,6 +299,133 @@ PlateCoefficients RunTranslatingPlate(const PlateSettings& s) {
       s.incremental_pressure ? "incremental" : "non-incremental", sum.lift, sum.lift_walls, sum.drag, sum.drag_walls,
       sum.midplane_flux, sum.surface_slip, DickinsonLift(s.alpha_deg), DickinsonDrag(s.alpha_deg));
   return sum;
+}
+
+// The plate revolving about a vertical axis as Dickinson's Robofly wing does: span radial from
+// r₀ = c/2 to r₀ + b, leading edge forward and raised by α, at a constant angular velocity Ω (after
+// the translating plate's ramp, in distance travelled at r₂), starting from rest in the closed box.
+// Coefficients as Dickinson et al. define them for a revolving wing, the force over
+// ½ ρ Ω² ∫ c r² dr (∫ over the span: c ((r₀ + b)³ − r₀³)/3), so the speed is U = Ω r₂ at the radius
+// of the second moment of area r₂ = ((r₀ + b)³ − r₀³)/(3b))^½ = 2.75 c, and Re = U c / ν. Lift along
+// +z, drag against the motion (−e_ψ, the tangential direction, the same along the radial span).
+// Averaged over [travel − 1.5, travel] chords of travel at r₂ (default travel 4 chords, an 86°
+// sweep; 300k cells, ≈ 12 s a run on 2 threads).
+// Measured (2026-12-13, 2 threads), surface integral (walls) [Dickinson]:
+//   c/h 8, 2 cells thick, 64 steps per chord: α = 20°: C_L 1.27 (1.82) [1.14], C_D 0.74 (0.71) [0.59];
+//                                            α = 45°: C_L 1.08 (1.15) [1.81], C_D 1.44 (1.64) [1.70];
+//   c/h 16, 2 cells thick (t/c 0.125), 128 steps per chord, 45°: C_L 1.01 (1.11), C_D 1.13 (1.16)
+//   (1.13M cells, 342 s).
+// So the revolving plate, the very setup of the fits, is as short of lift at 45° as the translating
+// one (the translating plate's loss of its leading-edge vortex is not the cause), and halving h
+// (and the plate's thickness with it) does not bring it closer: the normal force at 45° falls from
+// 0.72 to 0.61 of Dickinson's. At 20° the surface lift is within 11 % and the drag 25 % high.
+PlateCoefficients RunRevolvingPlate(const PlateSettings& s) {
+  const double c = 1, b = 4 * c, r0 = 0.5 * c, rho = 1, U = 1, nu = U * c / s.reynolds;
+  const double r2 = std::sqrt((std::pow(r0 + b, 3) - std::pow(r0, 3)) / (3 * b));
+  const double omega = U / r2;
+  const double h = c / s.cells_per_chord;
+  // The sweep: ψ from −ψ_end/2 (ψ = 0 along +x), the whole travel plus the ramp.
+  const double ramp = 0.25 * c / U;
+  const double sweep = (s.travel_chords * c + 0.5 * ramp * U) / r2;
+  const double psi0 = -0.5 * sweep;
+  const double tip = r0 + b, reach = tip + 0.75 * c;
+  // The lateral band rounded up to a multiple of 8 cells per side (the multigrid coarsens it).
+  const double y_half =
+      8 * h * std::ceil((reach * std::sin(std::max(std::abs(psi0), sweep + psi0)) + 0.75 * c) / (8 * h));
+  // The axis at x = x_axis so that the swept band [x_axis − 0.75 c, x_axis + reach] is centred
+  // (walls 8 c from the middle: growth ratios ≤ 1.22, below the line-relaxation threshold).
+  const double x_axis = -0.5 * (reach - 0.75 * c);
+  Grid grid;
+  grid.axis[0] = PlateAxis(x_axis - 0.75 * c, x_axis + reach, h, 8 * c);
+  grid.axis[1] = PlateAxis(-y_half, y_half, h, 8 * c);
+  grid.axis[2] = PlateAxis(-1.0 * c, 1.0 * c, h, 8 * c);
+  const Boundaries bc;  // closed box at rest
+  CfdOptions options;
+  options.density_kg_m3 = rho;
+  options.kinematic_viscosity_m2_s = nu;
+  options.dt_s = c / (U * s.steps_per_chord);
+  options.reference_velocity_m_s = U * tip / r2;
+  options.divergence_tolerance = 1e-7;
+  options.Check(grid);
+  FlowSolver solver(grid, bc, options);
+  TriangleMesh mesh = PlateMesh(c, b, s.thickness_cells * grid.min_width());
+  for (Eigen::Vector3d& v : mesh.vertices) v.y() += r0;  // the part frame's origin on the axis
+  MovingGhostCells ib(grid, {mesh});
+  solver.SetMovingBoundary(&ib);
+
+  const double alpha = s.alpha_deg * kDeg;
+  struct Angle {
+    double psi, rate, acceleration;
+  };
+  auto angle = [&](double t) {
+    // The translating plate's ramp in the distance travelled at r₂.
+    if (t < ramp)
+      return Angle{psi0 + U * (t / 2 - ramp / (2 * kPi) * std::sin(kPi * t / ramp)) / r2,
+                   U * (1 - std::cos(kPi * t / ramp)) / 2 / r2, U * kPi / (2 * ramp) * std::sin(kPi * t / ramp) / r2};
+    return Angle{psi0 + U * (t - ramp / 2) / r2, omega, 0};
+  };
+  auto tangential = [](double psi) { return Eigen::Vector3d(-std::sin(psi), std::cos(psi), 0); };
+  auto motion = [&](double t) {
+    const Angle a = angle(t);
+    const Eigen::Vector3d e_r(std::cos(a.psi), std::sin(a.psi), 0);
+    RigidMotion m;
+    m.rotation.col(0) = std::cos(alpha) * tangential(a.psi) + std::sin(alpha) * Eigen::Vector3d::UnitZ();
+    m.rotation.col(1) = e_r;
+    m.rotation.col(2) = m.rotation.col(0).cross(m.rotation.col(1));
+    m.origin_m = Eigen::Vector3d(x_axis, 0, 0);  // on the axis, at rest
+    m.angular_velocity_rad_s = Eigen::Vector3d(0, 0, a.rate);
+    m.angular_acceleration_rad_s2 = Eigen::Vector3d(0, 0, a.acceleration);
+    return m;
+  };
+  ib.Place({motion(0)}, nullptr);
+  solver.Project();
+  const double q_area = 0.5 * rho * omega * omega * c * (std::pow(r0 + b, 3) - std::pow(r0, 3)) / 3;
+  PlateCoefficients sum;
+  int samples = 0;
+  const int steps = static_cast<int>(std::lround((s.travel_chords + 0.5 * ramp * U / c) * s.steps_per_chord));
+  for (int n = 0; n < steps; ++n) {
+    const double t_next = (n + 1) * options.dt_s;
+    ib.Place({motion(t_next)}, &solver.state());
+    const StepStats st = solver.Step();
+    EXPECT_TRUE(st.finite);
+    const double travel = U * (t_next - ramp / 2) / c;
+    if (travel < s.travel_chords - 1.5 || travel > s.travel_chords) continue;
+    const SurfaceForces f = ComputeMovingSurfaceForces(grid, solver.state(), ib.surfaces_in_lab(), ib.motions(), rho,
+                                                       nu, Eigen::Vector3d::Zero())[0];
+    const Eigen::Vector3d walls = WallPressureForceOnFluid(grid, bc, solver.state(), rho);
+    const Eigen::Vector3d backwards = -tangential(angle(t_next).psi);
+    sum.lift += f.force_N.z() / q_area;
+    sum.drag += f.force_N.dot(backwards) / q_area;
+    sum.lift_walls += walls.z() / q_area;
+    sum.drag_walls += walls.dot(backwards) / q_area;
+    ++samples;
+    if (s.trace)
+      std::printf("travel %.3f C_L %.3f (walls %.3f) C_D %.3f (walls %.3f) CFL %.3f\n", travel, f.force_N.z() / q_area,
+                  walls.z() / q_area, f.force_N.dot(backwards) / q_area, walls.dot(backwards) / q_area, st.cfl);
+  }
+  sum.lift /= samples, sum.drag /= samples, sum.lift_walls /= samples, sum.drag_walls /= samples;
+  std::printf(
+      "revolving plate alpha %.0f deg, c/h %d, %.1f cells thick, Re %.0f at r2, %.0f steps/chord, %d cells: "
+      "C_L %.3f (walls %.3f), C_D %.3f (walls %.3f); Dickinson 1999: C_L %.3f, C_D %.3f\n",
+      s.alpha_deg, s.cells_per_chord, s.thickness_cells, s.reynolds, s.steps_per_chord, static_cast<int>(grid.cells()),
+      sum.lift, sum.lift_walls, sum.drag, sum.drag_walls, DickinsonLift(s.alpha_deg), DickinsonDrag(s.alpha_deg));
+  return sum;
+}
+
+TEST(PlateTest, RevolvingPlateAtTheMothResolutionMatchesDickinson1999) {
+  std::vector<double> alphas = {20.0, 45.0};
+  if (std::getenv("PLATE_ALPHA")) alphas = {std::atof(std::getenv("PLATE_ALPHA"))};
+  for (double alpha : alphas) {
+    PlateSettings s = FromEnvironment({});
+    s.alpha_deg = alpha;
+    if (!std::getenv("PLATE_TRAVEL")) s.travel_chords = 4;
+    const PlateCoefficients m = RunRevolvingPlate(s);
+    const double lift = DickinsonLift(alpha), drag = DickinsonDrag(alpha);
+    EXPECT_NEAR(m.lift / lift, 1.0, 0.15) << "surface integral, alpha " << alpha;
+    EXPECT_NEAR(m.drag / drag, 1.0, 0.15) << "surface integral, alpha " << alpha;
+    EXPECT_NEAR(m.lift_walls / lift, 1.0, 0.15) << "control volume, alpha " << alpha;
+    EXPECT_NEAR(m.drag_walls / drag, 1.0, 0.15) << "control volume, alpha " << alpha;
+  }
 }
 
 TEST(PlateTest, TranslatingPlateAtTheMothResolutionMatchesDickinson1999) {
