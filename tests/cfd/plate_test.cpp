@@ -197,6 +197,52 @@ TriangleMesh PlateMesh(double chord, double span, double thickness) {
   return WingMesh(plate, 16);
 }
 
+// The distance, speed and acceleration along the path of a plate that starts from rest and
+// reaches speed U after RAMP: speed U (1 − cos(π t/t_r))/2 for t < t_r, then U.
+struct Travel {
+  double distance, speed, acceleration;
+};
+Travel RampedTravel(double t, double ramp, double U) {
+  if (t >= ramp) return {U * (t - ramp / 2), U, 0};
+  return {U * (t / 2 - ramp / (2 * kPi) * std::sin(kPi * t / ramp)), U * (1 - std::cos(kPi * t / ramp)) / 2,
+          U * kPi / (2 * ramp) * std::sin(kPi * t / ramp)};
+}
+
+// Steps SOLVER with the plate placed by MOTION(tⁿ⁺¹) before each step, for as many steps as TRAVEL
+// chords (plus the ramp's lag) take at STEPS_PER_CHORD (c = U = 1), and calls SAMPLE(tⁿ⁺¹, travel,
+// stats, surface force, walls' force on the fluid) after each step whose chords of travel lie in
+// [FROM, TRAVEL].
+template <typename Motion, typename Sample>
+void FlyPlate(FlowSolver& solver, MovingGhostCells& ib, const Motion& motion, double ramp, double steps_per_chord,
+              double from, double travel, const Sample& sample) {
+  const CfdOptions& o = solver.options();
+  const int steps = static_cast<int>(std::lround((travel + 0.5 * ramp) * steps_per_chord));
+  for (int n = 0; n < steps; ++n) {
+    const double t_next = (n + 1) * o.dt_s;
+    ib.Place({motion(t_next)}, &solver.state());
+    const StepStats st = solver.Step();
+    EXPECT_TRUE(st.finite);
+    const double travelled = t_next - ramp / 2;
+    if (travelled < from || travelled > travel) continue;
+    const SurfaceForces f =
+        ComputeMovingSurfaceForces(solver.grid(), solver.state(), ib.surfaces_in_lab(), ib.motions(), o.density_kg_m3,
+                                   o.kinematic_viscosity_m2_s, Eigen::Vector3d::Zero())[0];
+    const Eigen::Vector3d walls =
+        WallPressureForceOnFluid(solver.grid(), solver.boundaries(), solver.state(), o.density_kg_m3);
+    sample(t_next, travelled, st, f.force_N, walls);
+  }
+}
+
+// Adds one sample's lift (along +z) and drag (along DRAG_DIRECTION) coefficients to SUM.
+void AddSample(const Eigen::Vector3d& surface, const Eigen::Vector3d& walls, const Eigen::Vector3d& drag_direction,
+               double q_area, PlateCoefficients* sum, int* samples) {
+  sum->lift += surface.z() / q_area;
+  sum->drag += surface.dot(drag_direction) / q_area;
+  sum->lift_walls += walls.z() / q_area;
+  sum->drag_walls += walls.dot(drag_direction) / q_area;
+  ++*samples;
+}
+
 // Averages over the window [2, 3] chords of travel; the plate starts at rest and reaches U after
 // a quarter chord (a 1 − cos ramp), so the start is not an impulse.
 PlateCoefficients RunTranslatingPlate(const PlateSettings& s) {
@@ -240,14 +286,8 @@ PlateCoefficients RunTranslatingPlate(const PlateSettings& s) {
     // Speed U (1 − cos(π t/t_r))/2 for t < t_r, then U; x the distance travelled.
     RigidMotion m;
     m.rotation = rotation;
-    double x = 0, v = U, a = 0;
-    if (t < ramp) {
-      x = U * (t / 2 - ramp / (2 * kPi) * std::sin(kPi * t / ramp));
-      v = U * (1 - std::cos(kPi * t / ramp)) / 2;
-      a = U * kPi / (2 * ramp) * std::sin(kPi * t / ramp);
-    } else {
-      x = U * (t - ramp / 2);
-    }
+    const Travel path = RampedTravel(t, ramp, U);
+    const double x = path.distance, v = path.speed, a = path.acceleration;
     m.origin_m = Eigen::Vector3d(1.5 * c - x, -0.5 * b, 0);
     if (in_stream) {  // steady, from x = 0.5 c + 1.5 c·grid_speed
       m.origin_m = Eigen::Vector3d(0.5 * c + s.grid_speed * (1.5 * c - U * t), -0.5 * b, 0);
@@ -264,32 +304,20 @@ PlateCoefficients RunTranslatingPlate(const PlateSettings& s) {
   const double q_area = 0.5 * rho * U * U * c * b;
   PlateCoefficients sum;
   int samples = 0;
-  const int steps = static_cast<int>(std::lround((s.travel_chords + 0.5 * ramp * U / c) * s.steps_per_chord));
-  for (int n = 0; n < steps; ++n) {
-    const double t_next = (n + 1) * options.dt_s;
-    ib.Place({motion(t_next)}, &solver.state());
-    const StepStats st = solver.Step();
-    EXPECT_TRUE(st.finite);
-    const double travel = U * (t_next - ramp / 2) / c;
-    if (travel < s.travel_chords - 1 || travel > s.travel_chords) continue;
-    const SurfaceForces f = ComputeMovingSurfaceForces(grid, solver.state(), ib.surfaces_in_lab(), ib.motions(), rho,
-                                                       nu, Eigen::Vector3d::Zero())[0];
-    const Eigen::Vector3d walls = WallPressureForceOnFluid(grid, bc, solver.state(), rho);
-    // Travel along −x: drag along +x, lift along +z.
-    sum.lift += f.force_N.z() / q_area;
-    sum.drag += f.force_N.x() / q_area;
-    sum.lift_walls += walls.z() / q_area;
-    sum.drag_walls += walls.x() / q_area;
-    ++samples;
-    double flux = 0, slip = 0;
-    MeasureLeakAndSlip(grid, solver.state(), ib.surfaces_in_lab()[0], rotation.col(2), motion(t_next).velocity_m_s,
-                       0.5 * s.thickness_cells * grid.min_width(), &flux, &slip);
-    sum.midplane_flux += flux;
-    sum.surface_slip += slip;
-    if (s.trace)
-      std::printf("travel %.3f C_L %.3f (walls %.3f) C_D %.3f CFL %.3f leak %.4f slip %.4f\n", travel,
-                  f.force_N.z() / q_area, walls.z() / q_area, f.force_N.x() / q_area, st.cfl, flux, slip);
-  }
+  FlyPlate(solver, ib, motion, ramp, s.steps_per_chord, s.travel_chords - 1, s.travel_chords,
+           [&](double t_next, double travel, const StepStats& st, const Eigen::Vector3d& force,
+               const Eigen::Vector3d& walls) {
+             // Travel along −x: drag along +x, lift along +z.
+             AddSample(force, walls, Eigen::Vector3d::UnitX(), q_area, &sum, &samples);
+             double flux = 0, slip = 0;
+             MeasureLeakAndSlip(grid, solver.state(), ib.surfaces_in_lab()[0], rotation.col(2),
+                                motion(t_next).velocity_m_s, 0.5 * s.thickness_cells * grid.min_width(), &flux, &slip);
+             sum.midplane_flux += flux;
+             sum.surface_slip += slip;
+             if (s.trace)
+               std::printf("travel %.3f C_L %.3f (walls %.3f) C_D %.3f CFL %.3f leak %.4f slip %.4f\n", travel,
+                           force.z() / q_area, walls.z() / q_area, force.x() / q_area, st.cfl, flux, slip);
+           });
   sum.lift /= samples, sum.drag /= samples, sum.lift_walls /= samples, sum.drag_walls /= samples;
   sum.midplane_flux /= samples, sum.surface_slip /= samples;
   std::printf(
@@ -359,10 +387,8 @@ PlateCoefficients RunRevolvingPlate(const PlateSettings& s) {
   };
   auto angle = [&](double t) {
     // The translating plate's ramp in the distance travelled at r₂.
-    if (t < ramp)
-      return Angle{psi0 + U * (t / 2 - ramp / (2 * kPi) * std::sin(kPi * t / ramp)) / r2,
-                   U * (1 - std::cos(kPi * t / ramp)) / 2 / r2, U * kPi / (2 * ramp) * std::sin(kPi * t / ramp) / r2};
-    return Angle{psi0 + U * (t - ramp / 2) / r2, omega, 0};
+    const Travel path = RampedTravel(t, ramp, U);
+    return Angle{psi0 + path.distance / r2, path.speed / r2, path.acceleration / r2};
   };
   auto tangential = [](double psi) { return Eigen::Vector3d(-std::sin(psi), std::cos(psi), 0); };
   auto motion = [&](double t) {
@@ -382,27 +408,16 @@ PlateCoefficients RunRevolvingPlate(const PlateSettings& s) {
   const double q_area = 0.5 * rho * omega * omega * c * (std::pow(r0 + b, 3) - std::pow(r0, 3)) / 3;
   PlateCoefficients sum;
   int samples = 0;
-  const int steps = static_cast<int>(std::lround((s.travel_chords + 0.5 * ramp * U / c) * s.steps_per_chord));
-  for (int n = 0; n < steps; ++n) {
-    const double t_next = (n + 1) * options.dt_s;
-    ib.Place({motion(t_next)}, &solver.state());
-    const StepStats st = solver.Step();
-    EXPECT_TRUE(st.finite);
-    const double travel = U * (t_next - ramp / 2) / c;
-    if (travel < s.travel_chords - 1.5 || travel > s.travel_chords) continue;
-    const SurfaceForces f = ComputeMovingSurfaceForces(grid, solver.state(), ib.surfaces_in_lab(), ib.motions(), rho,
-                                                       nu, Eigen::Vector3d::Zero())[0];
-    const Eigen::Vector3d walls = WallPressureForceOnFluid(grid, bc, solver.state(), rho);
-    const Eigen::Vector3d backwards = -tangential(angle(t_next).psi);
-    sum.lift += f.force_N.z() / q_area;
-    sum.drag += f.force_N.dot(backwards) / q_area;
-    sum.lift_walls += walls.z() / q_area;
-    sum.drag_walls += walls.dot(backwards) / q_area;
-    ++samples;
-    if (s.trace)
-      std::printf("travel %.3f C_L %.3f (walls %.3f) C_D %.3f (walls %.3f) CFL %.3f\n", travel, f.force_N.z() / q_area,
-                  walls.z() / q_area, f.force_N.dot(backwards) / q_area, walls.dot(backwards) / q_area, st.cfl);
-  }
+  FlyPlate(solver, ib, motion, ramp, s.steps_per_chord, s.travel_chords - 1.5, s.travel_chords,
+           [&](double t_next, double travel, const StepStats& st, const Eigen::Vector3d& force,
+               const Eigen::Vector3d& walls) {
+             const Eigen::Vector3d backwards = -tangential(angle(t_next).psi);
+             AddSample(force, walls, backwards, q_area, &sum, &samples);
+             if (s.trace)
+               std::printf("travel %.3f C_L %.3f (walls %.3f) C_D %.3f (walls %.3f) CFL %.3f\n", travel,
+                           force.z() / q_area, walls.z() / q_area, force.dot(backwards) / q_area,
+                           walls.dot(backwards) / q_area, st.cfl);
+           });
   sum.lift /= samples, sum.drag /= samples, sum.lift_walls /= samples, sum.drag_walls /= samples;
   std::printf(
       "revolving plate alpha %.0f deg, c/h %d, %.1f cells thick, Re %.0f at r2, %.0f steps/chord, %d cells: "
@@ -412,14 +427,16 @@ PlateCoefficients RunRevolvingPlate(const PlateSettings& s) {
   return sum;
 }
 
-TEST(PlateTest, RevolvingPlateAtTheMothResolutionMatchesDickinson1999) {
+// Runs RUN at 20° and 45° (or PLATE_ALPHA) with SETTINGS (the environment's overrides applied)
+// and asserts the 15 % against Dickinson's fits, surface integral and walls.
+template <typename Run>
+void ExpectDickinson1999(PlateSettings settings, const Run& run) {
   std::vector<double> alphas = {20.0, 45.0};
   if (std::getenv("PLATE_ALPHA")) alphas = {std::atof(std::getenv("PLATE_ALPHA"))};
   for (double alpha : alphas) {
-    PlateSettings s = FromEnvironment({});
+    PlateSettings s = FromEnvironment(settings);
     s.alpha_deg = alpha;
-    if (!std::getenv("PLATE_TRAVEL")) s.travel_chords = 4;
-    const PlateCoefficients m = RunRevolvingPlate(s);
+    const PlateCoefficients m = run(s);
     const double lift = DickinsonLift(alpha), drag = DickinsonDrag(alpha);
     EXPECT_NEAR(m.lift / lift, 1.0, 0.15) << "surface integral, alpha " << alpha;
     EXPECT_NEAR(m.drag / drag, 1.0, 0.15) << "surface integral, alpha " << alpha;
@@ -428,19 +445,14 @@ TEST(PlateTest, RevolvingPlateAtTheMothResolutionMatchesDickinson1999) {
   }
 }
 
+TEST(PlateTest, RevolvingPlateAtTheMothResolutionMatchesDickinson1999) {
+  PlateSettings s;
+  s.travel_chords = 4;
+  ExpectDickinson1999(s, RunRevolvingPlate);
+}
+
 TEST(PlateTest, TranslatingPlateAtTheMothResolutionMatchesDickinson1999) {
-  std::vector<double> alphas = {20.0, 45.0};
-  if (std::getenv("PLATE_ALPHA")) alphas = {std::atof(std::getenv("PLATE_ALPHA"))};
-  for (double alpha : alphas) {
-    PlateSettings s = FromEnvironment({});
-    s.alpha_deg = alpha;
-    const PlateCoefficients m = RunTranslatingPlate(s);
-    const double lift = DickinsonLift(alpha), drag = DickinsonDrag(alpha);
-    EXPECT_NEAR(m.lift / lift, 1.0, 0.15) << "surface integral, alpha " << alpha;
-    EXPECT_NEAR(m.drag / drag, 1.0, 0.15) << "surface integral, alpha " << alpha;
-    EXPECT_NEAR(m.lift_walls / lift, 1.0, 0.15) << "control volume, alpha " << alpha;
-    EXPECT_NEAR(m.drag_walls / drag, 1.0, 0.15) << "control volume, alpha " << alpha;
-  }
+  ExpectDickinson1999({}, RunTranslatingPlate);
 }
 
 }  // namespace
