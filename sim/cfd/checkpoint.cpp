@@ -43,7 +43,7 @@ class Reader {
     const auto count = Get<std::uint64_t>();
     if (count > (bytes_.size() - at_) / sizeof(double)) throw InputError::In(path_, "checkpoint is truncated");
     std::vector<double> values(count);
-    std::memcpy(values.data(), bytes_.data() + at_, count * sizeof(double));
+    if (count > 0) std::memcpy(values.data(), bytes_.data() + at_, count * sizeof(double));  // data() may be null
     at_ += count * sizeof(double);
     return values;
   }
@@ -73,7 +73,7 @@ std::string CheckpointBytes(const Grid& grid, double dt_s, const FlowState& stat
   put_array(state.phi);
   for (int d = 0; d < 3; ++d) put_array(state.explicit_prev[d]);
   Put(out, static_cast<std::uint64_t>(motion.size()));
-  out.append(reinterpret_cast<const char*>(motion.data()), motion.size() * sizeof(double));
+  if (!motion.empty()) out.append(reinterpret_cast<const char*>(motion.data()), motion.size() * sizeof(double));
   return out;
 }
 
