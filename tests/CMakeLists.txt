@@ -155,7 +155,7 @@ hoverlab_test_binary(cfd_moving_validation_test LABEL slow
   SOURCES cfd/oscillating_sphere_test.cpp cfd/coupled_sphere_test.cpp
   LIBS hoverlab_cfd)
 target_compile_definitions(cfd_moving_validation_test PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-# Thin plates as the moth's wings are represented, against Dickinson et al. 1999: about 5 minutes
+# Thin plates as the moth's wings are represented, against Dickinson et al. 1999: about 6 minutes
 # here, by hand (`ctest -L slow`). It fails today on lift with a chord of 8 cells (surface
 # integral −29 % at 20°, −35 % at 45°; drag within 11 %): the issue's bound is not met yet, and the
 # test says so rather than being loosened.

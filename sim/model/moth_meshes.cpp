@@ -59,36 +59,52 @@ TriangleMesh BodyMesh(const MothModel& model, int stations, int ring) {
   return mesh;
 }
 
-TriangleMesh WingMesh(const MothModel& model, int stations) {
+TriangleMesh WingMesh(const MothModel& model, int stations, int edge_segments) {
+  const double pi = std::numbers::pi;
   const WingDescription& wing = model.wing;
   TriangleMesh mesh;
   mesh.name = "wing";
   const double half_t = wing.thickness_m / 2;
-  // Per station four vertices: leading edge top/bottom, trailing edge top/bottom. Chords are
-  // kept at least a thickness long so that the tip closes without zero-area triangles.
+  // Per station a convex section, clockwise seen from the tip: square edges are the four corners
+  // (leading edge top/bottom, trailing edge bottom/top); round edges are half circles of the
+  // thickness's diameter, each of EDGE_SEGMENTS segments, whose extremes are the leading and
+  // trailing edges. Chords are kept at least a thickness long so that the tip closes without
+  // zero-area triangles (and the two half circles do not cross).
+  const int ring = edge_segments > 0 ? 2 * (edge_segments + 1) : 4;
   for (int i = 0; i <= stations; ++i) {
     const double r_hat = static_cast<double>(i) / stations;
     const double c = std::max(wing.mean_chord_m * wing.planform.ChordOverMean(r_hat), wing.thickness_m);
     const double y = r_hat * wing.length_m;
     const double le = wing.feathering_axis_chords * c, te = -(1 - wing.feathering_axis_chords) * c;
-    mesh.vertices.emplace_back(le, y, half_t);
-    mesh.vertices.emplace_back(le, y, -half_t);
-    mesh.vertices.emplace_back(te, y, -half_t);
-    mesh.vertices.emplace_back(te, y, half_t);
+    if (edge_segments == 0) {
+      mesh.vertices.emplace_back(le, y, half_t);
+      mesh.vertices.emplace_back(le, y, -half_t);
+      mesh.vertices.emplace_back(te, y, -half_t);
+      mesh.vertices.emplace_back(te, y, half_t);
+      continue;
+    }
+    for (int k = 0; k <= edge_segments; ++k) {  // the leading edge, from the top through the front
+      const double a = pi / 2 - pi * k / edge_segments;
+      mesh.vertices.emplace_back(le - half_t + half_t * std::cos(a), y, half_t * std::sin(a));
+    }
+    for (int k = 0; k <= edge_segments; ++k) {  // the trailing edge, from the bottom through the back
+      const double a = -pi / 2 - pi * k / edge_segments;
+      mesh.vertices.emplace_back(te + half_t + half_t * std::cos(a), y, half_t * std::sin(a));
+    }
   }
-  auto v = [](int station, int k) { return 4 * station + k; };
+  auto v = [ring](int station, int k) { return ring * station + k; };
   for (int i = 0; i < stations; ++i) {
-    for (int k = 0; k < 4; ++k) {  // the four faces of the strip: top, leading edge, bottom, trailing edge
-      const int k1 = (k + 1) % 4;
+    for (int k = 0; k < ring; ++k) {  // the strip's faces around the section
+      const int k1 = (k + 1) % ring;
       mesh.triangles.emplace_back(v(i, k), v(i + 1, k), v(i + 1, k1));
       mesh.triangles.emplace_back(v(i, k), v(i + 1, k1), v(i, k1));
     }
   }
-  // End caps at root and tip.
-  mesh.triangles.emplace_back(v(0, 0), v(0, 1), v(0, 2));
-  mesh.triangles.emplace_back(v(0, 0), v(0, 2), v(0, 3));
-  mesh.triangles.emplace_back(v(stations, 0), v(stations, 2), v(stations, 1));
-  mesh.triangles.emplace_back(v(stations, 0), v(stations, 3), v(stations, 2));
+  // End caps at root and tip: fans over the convex sections.
+  for (int k = 1; k + 1 < ring; ++k) {
+    mesh.triangles.emplace_back(v(0, 0), v(0, k), v(0, k + 1));
+    mesh.triangles.emplace_back(v(stations, 0), v(stations, k + 1), v(stations, k));
+  }
   OrientOutward(&mesh);
   return mesh;
 }

@@ -14,6 +14,7 @@
 namespace hoverlab {
 
 TriangleMesh BodyMesh(const MothModel& model, int stations = 60, int ring = 36);
-TriangleMesh WingMesh(const MothModel& model, int stations = 60);
+// EDGE_SEGMENTS 0: square leading and trailing edges; n > 0: half-round edges of n segments.
+TriangleMesh WingMesh(const MothModel& model, int stations = 60, int edge_segments = 0);
 
 }  // namespace hoverlab

@@ -85,6 +85,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -127,12 +128,19 @@ struct PlateSettings {
   // span R/c̄ and root offset, in mean chords) instead of the rectangle.
   bool moth_planform = false;
   double window_chords = 0;  // the averaging window before the end of travel; 0: the test's own
+  // Translating plate only: a 2D section (the span periodic, one cell wide, the plate 4 c long
+  // beyond it: no tips; the flow is uniform along y, so the surface integral over the whole
+  // plate is scaled to the cell's width).
+  bool two_dimensional = false;
+  double shift_z_cells = 0;  // the plate's path raised by this many fine cells
 };
 
 // For sweeps by hand, the environment may override the settings: PLATE_ALPHA (degrees; runs that
 // angle only), PLATE_CELLS (per chord), PLATE_STEPS (per chord), PLATE_GRID_SPEED, PLATE_INCREMENTAL (0/1),
 // PLATE_THICKNESS (cells), PLATE_TRAVEL (chords; the window is the last chord, 1.5 for the revolving
-// plate), PLATE_WINDOW (chords, instead), PLATE_TRACE, PLATE_PLANFORM=moth (revolving only).
+// plate), PLATE_WINDOW (chords, instead), PLATE_TRACE, PLATE_PLANFORM=moth (revolving only),
+// PLATE_2D=1 (translating only), PLATE_SHIFT_Z (cells), PLATE_ROUND (half-round edges of that
+// many segments).
 PlateSettings FromEnvironment(PlateSettings s) {
   auto number = [](const char* name, double fallback) {
     const char* v = std::getenv(name);
@@ -147,6 +155,8 @@ PlateSettings FromEnvironment(PlateSettings s) {
   s.trace = std::getenv("PLATE_TRACE") != nullptr;
   if (const char* p = std::getenv("PLATE_PLANFORM")) s.moth_planform = std::string(p) == "moth";
   s.window_chords = number("PLATE_WINDOW", s.window_chords);
+  s.two_dimensional = number("PLATE_2D", s.two_dimensional ? 1 : 0) != 0;
+  s.shift_z_cells = number("PLATE_SHIFT_Z", s.shift_z_cells);
   return s;
 }
 
@@ -210,7 +220,8 @@ MothModel RectangularWing(double chord, double span) {
 }
 TriangleMesh PlateMesh(MothModel plate, double thickness, int stations = 16) {
   plate.wing.thickness_m = thickness;
-  return WingMesh(plate, stations);
+  const char* round = std::getenv("PLATE_ROUND");  // half-round edges of this many segments
+  return WingMesh(plate, stations, round != nullptr ? std::atoi(round) : 0);
 }
 TriangleMesh PlateMesh(double chord, double span, double thickness) {
   return PlateMesh(RectangularWing(chord, span), thickness);
@@ -276,9 +287,11 @@ PlateCoefficients RunTranslatingPlate(const PlateSettings& s) {
   Grid grid;
   // The plate's mid-chord travels from x = +1.5 c to −1.5 c.
   grid.axis[0] = PlateAxis(-2.25 * c, 2.25 * c, h, 8 * c);
-  grid.axis[1] = PlateAxis(-0.5 * b - 0.75 * c, 0.5 * b + 0.75 * c, h, 8 * c);
+  grid.axis[1] = s.two_dimensional ? Axis(AxisSpec{-0.5 * h, 0.5 * h, 1, true, {}}, "y")
+                                   : PlateAxis(-0.5 * b - 0.75 * c, 0.5 * b + 0.75 * c, h, 8 * c);
   grid.axis[2] = PlateAxis(-1.0 * c, 1.0 * c, h, 8 * c);
   Boundaries bc;  // closed box at rest
+  if (s.two_dimensional) bc.face[2].type = bc.face[3].type = BoundaryType::kPeriodic;
   const bool in_stream = s.grid_speed < 1;
   const double stream = (1 - s.grid_speed) * U;
   if (in_stream) {
@@ -313,9 +326,9 @@ PlateCoefficients RunTranslatingPlate(const PlateSettings& s) {
     m.rotation = rotation;
     const Travel path = RampedTravel(t, ramp, U);
     const double x = path.distance, v = path.speed, a = path.acceleration;
-    m.origin_m = Eigen::Vector3d(1.5 * c - x, -0.5 * b, 0);
+    m.origin_m = Eigen::Vector3d(1.5 * c - x, -0.5 * b, s.shift_z_cells * h);
     if (in_stream) {  // steady, from x = 0.5 c + 1.5 c·grid_speed
-      m.origin_m = Eigen::Vector3d(0.5 * c + s.grid_speed * (1.5 * c - U * t), -0.5 * b, 0);
+      m.origin_m = Eigen::Vector3d(0.5 * c + s.grid_speed * (1.5 * c - U * t), -0.5 * b, s.shift_z_cells * h);
       m.velocity_m_s = Eigen::Vector3d(-s.grid_speed * U, 0, 0);
       return m;
     }
@@ -326,14 +339,16 @@ PlateCoefficients RunTranslatingPlate(const PlateSettings& s) {
   ib.Place({motion(0)}, nullptr);
   if (in_stream) solver.state().vel[0].Fill(stream);
   solver.Project();
-  const double q_area = 0.5 * rho * U * U * c * b;
+  const double q_area = 0.5 * rho * U * U * c * (s.two_dimensional ? grid.axis[1].length() : b);
   PlateCoefficients sum;
   int samples = 0;
   FlyPlate(solver, ib, motion, ramp, s.steps_per_chord, WindowStart(s, 1), s.travel_chords,
            [&](double t_next, double travel, const StepStats& st, const Eigen::Vector3d& force,
                const Eigen::Vector3d& walls) {
-             // Travel along −x: drag along +x, lift along +z.
-             AddSample(force, walls, Eigen::Vector3d::UnitX(), q_area, &sum, &samples);
+             // Travel along −x: drag along +x, lift along +z. In 2D the surface integral covers
+             // the whole span b, the walls the periodic cell's.
+             const double surface_share = s.two_dimensional ? grid.axis[1].length() / b : 1;
+             AddSample(surface_share * force, walls, Eigen::Vector3d::UnitX(), q_area, &sum, &samples);
              double flux = 0, slip = 0;
              MeasureLeakAndSlip(grid, solver.state(), ib.surfaces_in_lab()[0], rotation.col(2),
                                 motion(t_next).velocity_m_s, 0.5 * s.thickness_cells * grid.min_width(), &flux, &slip);
@@ -341,7 +356,8 @@ PlateCoefficients RunTranslatingPlate(const PlateSettings& s) {
              sum.surface_slip += slip;
              if (s.trace)
                std::printf("travel %.3f C_L %.3f (walls %.3f) C_D %.3f CFL %.3f leak %.4f slip %.4f\n", travel,
-                           force.z() / q_area, walls.z() / q_area, force.x() / q_area, st.cfl, flux, slip);
+                           surface_share * force.z() / q_area, walls.z() / q_area, surface_share * force.x() / q_area,
+                           st.cfl, flux, slip);
            });
   sum.lift /= samples, sum.drag /= samples, sum.lift_walls /= samples, sum.drag_walls /= samples;
   sum.midplane_flux /= samples, sum.surface_slip /= samples;
@@ -466,7 +482,7 @@ PlateCoefficients RunRevolvingPlate(const PlateSettings& s) {
     m.rotation.col(0) = std::cos(alpha) * tangential(a.psi) + std::sin(alpha) * Eigen::Vector3d::UnitZ();
     m.rotation.col(1) = e_r;
     m.rotation.col(2) = m.rotation.col(0).cross(m.rotation.col(1));
-    m.origin_m = Eigen::Vector3d(x_axis, 0, 0);  // on the axis, at rest
+    m.origin_m = Eigen::Vector3d(x_axis, 0, s.shift_z_cells * h);  // on the axis, at rest
     m.angular_velocity_rad_s = Eigen::Vector3d(0, 0, a.rate);
     m.angular_acceleration_rad_s2 = Eigen::Vector3d(0, 0, a.acceleration);
     return m;
@@ -521,6 +537,66 @@ TEST(PlateTest, RevolvingPlateAtTheMothResolutionMatchesDickinson1999) {
 
 TEST(PlateTest, TranslatingPlateAtTheMothResolutionMatchesDickinson1999) {
   ExpectDickinson1999({}, RunTranslatingPlate);
+}
+
+// The 2D section of the translating plate (no tips), t/c 0.25 (2 cells thick at c/h 8), 45°,
+// chords 1–2 (before the 2D leading-edge vortex sheds), the plate moving h/8 per step, at four
+// heights of its path within a cell (PLATE_SHIFT_Z 0, ¼, ½, ¾): a sharp-interface edge is
+// represented differently at each, and a consistent method's lift must stop depending on that
+// as h shrinks. Measured (2026-12-13), C_L surface integral at the four heights [mean, spread]:
+//   c/h  8 (2 cells):  1.94 1.29 1.19 1.61  [1.51, ±25 %]
+//   c/h 16 (4 cells):  1.62 1.83 1.95 1.61  [1.75, ±10 %]
+//   c/h 32 (8 cells):  1.93 1.97 1.97 1.90  [1.94, ±2 %]
+//   c/h 64 (16 cells): 2.06 at height 0 (the walls 2.08)
+// So the method converges for a thin plate, slowly (the mean's steps 0.24, 0.19, ≈ 0.12), and at
+// the moth's resolution the plate's lift depends on where its edges sit in their cells by ±25 %,
+// 27 % short of the converged value on average (15 % at c/h 16, the moth at 128³). The moth's own
+// lift scales the same way: 0.525 W at 64³, 0.630 W at 128³ (wingbeat 2), a ratio of 0.83 against
+// the plate's 0.86. Half-round edges (PLATE_ROUND=n segments) lower the spread at c/h 16 to ±4 %
+// but also the lift (1.39–1.51; at c/h 8 0.81 at height 0, at c/h 32 1.83): no remedy.
+// At c/h 8 in steps of h/16: 1.94 at height 0, 1.26–1.32 over (0, ½), 1.19 at ½, then rising
+// 1.47 → 1.74 over (½, 1) (16-height mean 1.47). The two jumps sit where the trailing edge's
+// lowest corner (the plate's lowest point, at −3.54 h + height) crosses a row of velocity points
+// (rows every h/2 in z: at heights 0.04 and 0.54); the leading edge's corners cross rows at other
+// heights without a jump. Between the jumps the surface integral and the walls disagree by up to
+// 30 % (1.32 against 1.00 at 1/16), where at height 0 they agree (1.94, 1.97): the fluid's discrete
+// momentum is not conserved as that corner's points change side. The pressure-increment form
+// (PLATE_INCREMENTAL=1) shows the same pattern, higher (2.38 at 0, 1.36 at ½). Rounding only the
+// leading or only the trailing edge scatters the lift as much (1.06–1.64). The moth, whose wings
+// cross the grid in every direction, does not see the phase: its 64³ hover with the hinge moved
+// by ¼, ½, ¾ h in z or ½ h in x gives wingbeat 2 within ±0.8 % (0.523–0.531 W against 0.525).
+// The test asserts the convergence: the spread at c/h 32 within 10 % of its mean (measured 4 %;
+// the margin for other compilers' rounding of the geometry) and smaller than at c/h 16, and the
+// mean's step from c/h 16 to 32 smaller than from 8 to 16. About 2 minutes on one core.
+TEST(PlateTest, TwoDimensionalPlateConvergesAsItsEdgesAreResolved) {
+  struct Level {
+    double mean = 0, low = 1e9, high = -1e9;
+  };
+  std::vector<Level> levels;
+  for (const int cells : {8, 16, 32}) {
+    Level level;
+    for (const double shift : {0.0, 0.25, 0.5, 0.75}) {
+      PlateSettings s;
+      s.two_dimensional = true;
+      s.cells_per_chord = cells;
+      s.thickness_cells = cells / 4.0;
+      s.steps_per_chord = 8 * cells;
+      s.travel_chords = 2;
+      s.window_chords = 1;
+      s.shift_z_cells = shift;
+      const double lift = RunTranslatingPlate(s).lift;
+      level.mean += lift / 4;
+      level.low = std::min(level.low, lift);
+      level.high = std::max(level.high, lift);
+    }
+    std::printf("2D plate c/h %d: C_L mean %.3f, spread ±%.1f %%\n", cells, level.mean,
+                50 * (level.high - level.low) / level.mean);
+    levels.push_back(level);
+  }
+  auto spread = [](const Level& l) { return (l.high - l.low) / l.mean; };
+  EXPECT_LT(spread(levels[2]), 0.10);
+  EXPECT_LT(spread(levels[2]), spread(levels[1]));
+  EXPECT_LT(std::abs(levels[2].mean - levels[1].mean), std::abs(levels[1].mean - levels[0].mean));
 }
 
 }  // namespace

@@ -70,6 +70,25 @@ TEST(MothMeshesTest, WingMeshMassPropertiesAgreeWithTheModelWithin2Percent) {
   EXPECT_NEAR(w.centroid_m.y() / (first / area * Model().wing.length_m), 1.0, 0.02);
 }
 
+// Half-round edges: a closed solid whose volume is the stadium section's, (c − t) t + π t²/4 per
+// unit span for a rectangle of chord c and thickness t, less the inscribed polygons' shortfall
+// (2 half circles of n segments: (π − n sin(π/n)) t²/4 in all), to round-off.
+TEST(MothMeshesTest, RoundEdgedWingIsAClosedStadiumSlab) {
+  MothModel plate = Model();
+  plate.wing.planform.r_over_R = {0, 1};
+  plate.wing.planform.chord_over_mean = {1, 1};
+  plate.wing.thickness_m = 0.004;
+  const double c = plate.wing.mean_chord_m, t = plate.wing.thickness_m, span = plate.wing.length_m;
+  for (int n : {1, 4, 12}) {
+    const TriangleMesh wing = WingMesh(plate, 8, n);
+    EXPECT_TRUE(IsClosedAndOriented(wing)) << n;
+    const double section = (c - t) * t + n * std::sin(std::numbers::pi / n) * t * t / 4;
+    EXPECT_NEAR(ComputeSolidProperties(wing).volume_m3 / (section * span), 1.0, 1e-12) << n;
+  }
+  // Square edges (the default) keep the rectangle's volume.
+  EXPECT_NEAR(ComputeSolidProperties(WingMesh(plate, 8)).volume_m3 / (c * t * span), 1.0, 1e-12);
+}
+
 TEST(MothMeshesTest, EllipsoidMeshConvergesToTheEllipsoid) {
   MothModel one = Model();
   one.body_segments = {{"egg", Eigen::Vector2d(0.0, 0.0), Eigen::Vector3d(0.02, 0.006, 0.004)}};
