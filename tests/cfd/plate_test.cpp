@@ -565,6 +565,14 @@ TEST(PlateTest, TranslatingPlateAtTheMothResolutionMatchesDickinson1999) {
 // leading or only the trailing edge scatters the lift as much (1.06–1.64). The moth, whose wings
 // cross the grid in every direction, does not see the phase: its 64³ hover with the hinge moved
 // by ¼, ½, ¾ h in z or ½ h in x gives wingbeat 2 within ±0.8 % (0.523–0.531 W against 0.525).
+// At fixed c/h 8 the thickness does not change the 16-height mean (2.5 cells: 1.46, 3 cells:
+// 1.46). At t/c 0.125, 16 heights: c/h 16 (2 cells thick, the moth's wings at 128³) 1.60
+// (1.47–1.75), c/h 32 (4 cells) 1.86 (1.81–1.92). So the wings carry ≈ 0.71 of their converged
+// lift at 64³ and ≈ 0.86 at 128³, as far as this 2D section tells. The revolving plate (3D) at
+// c/h 8 at heights 0, ¼, ½, ¾: C_L 1.08, 0.88, 0.90, 0.94 (walls 1.15, 0.67, 0.99, 1.32).
+// Two variants of the ghost points that did not change the 16-height mean (1.47): image points
+// at least one cell out (u_G = u_w − (d/ℓ)(u_IP − u_w), ℓ = max(d, h): 1.49), and fresh points
+// interpolated along (x − BI)/d instead of the mean normal at an edge (unchanged to 1e-3).
 // The test asserts the convergence: the spread at c/h 32 within 10 % of its mean (measured 4 %;
 // the margin for other compilers' rounding of the geometry) and smaller than at c/h 16, and the
 // mean's step from c/h 16 to 32 smaller than from 8 to 16. About 2 minutes on one core.
