@@ -133,13 +133,14 @@ struct PlateSettings {
   // plate is scaled to the cell's width).
   bool two_dimensional = false;
   double shift_z_cells = 0;  // the plate's path raised by this many fine cells
+  double shift_x_cells = 0;  // translating plate: its path moved along x by this many fine cells
 };
 
 // For sweeps by hand, the environment may override the settings: PLATE_ALPHA (degrees; runs that
 // angle only), PLATE_CELLS (per chord), PLATE_STEPS (per chord), PLATE_GRID_SPEED, PLATE_INCREMENTAL (0/1),
 // PLATE_THICKNESS (cells), PLATE_TRAVEL (chords; the window is the last chord, 1.5 for the revolving
 // plate), PLATE_WINDOW (chords, instead), PLATE_TRACE, PLATE_PLANFORM=moth (revolving only),
-// PLATE_2D=1 (translating only), PLATE_SHIFT_Z (cells), PLATE_ROUND (half-round edges of that
+// PLATE_2D=1 (translating only), PLATE_SHIFT_Z and PLATE_SHIFT_X (cells; x translating only), PLATE_ROUND (half-round edges of that
 // many segments).
 PlateSettings FromEnvironment(PlateSettings s) {
   auto number = [](const char* name, double fallback) {
@@ -157,6 +158,7 @@ PlateSettings FromEnvironment(PlateSettings s) {
   s.window_chords = number("PLATE_WINDOW", s.window_chords);
   s.two_dimensional = number("PLATE_2D", s.two_dimensional ? 1 : 0) != 0;
   s.shift_z_cells = number("PLATE_SHIFT_Z", s.shift_z_cells);
+  s.shift_x_cells = number("PLATE_SHIFT_X", s.shift_x_cells);
   return s;
 }
 
@@ -326,9 +328,10 @@ PlateCoefficients RunTranslatingPlate(const PlateSettings& s) {
     m.rotation = rotation;
     const Travel path = RampedTravel(t, ramp, U);
     const double x = path.distance, v = path.speed, a = path.acceleration;
-    m.origin_m = Eigen::Vector3d(1.5 * c - x, -0.5 * b, s.shift_z_cells * h);
+    m.origin_m = Eigen::Vector3d(1.5 * c - x + s.shift_x_cells * h, -0.5 * b, s.shift_z_cells * h);
     if (in_stream) {  // steady, from x = 0.5 c + 1.5 c·grid_speed
-      m.origin_m = Eigen::Vector3d(0.5 * c + s.grid_speed * (1.5 * c - U * t), -0.5 * b, s.shift_z_cells * h);
+      m.origin_m = Eigen::Vector3d(0.5 * c + s.grid_speed * (1.5 * c - U * t) + s.shift_x_cells * h, -0.5 * b,
+                                   s.shift_z_cells * h);
       m.velocity_m_s = Eigen::Vector3d(-s.grid_speed * U, 0, 0);
       return m;
     }
