@@ -573,6 +573,19 @@ TEST(PlateTest, TranslatingPlateAtTheMothResolutionMatchesDickinson1999) {
 // (1.47–1.75), c/h 32 (4 cells) 1.86 (1.81–1.92). So the wings carry ≈ 0.71 of their converged
 // lift at 64³ and ≈ 0.86 at 128³, as far as this 2D section tells. The revolving plate (3D) at
 // c/h 8 at heights 0, ¼, ½, ¾: C_L 1.08, 0.88, 0.90, 0.94 (walls 1.15, 0.67, 0.99, 1.32).
+// The plate at rest in a stream (PLATE_GRID_SPEED=0: no fresh or dead points) shows the same
+// scatter: at c/h 8, its path shifted by 0, ¼, ½, ¾ h in x and in z (16 runs), C_L 0.95–1.99,
+// mean 1.65; so the error is in how the still plate is represented, not in its motion. In steps
+// of h/32 in z (x shifted by ½ h) the lift is piecewise smooth with jumps, the largest (1.685 →
+// 0.79) at the height where two u points cross the trailing-edge face (from inside, where they are
+// ghosts, to just outside, where they are fluid points a hair from the wall); the leading-edge
+// face crossing u points makes a small one (+0.08). Holding fluid points within 0.1 h of a wall
+// on the wall's linear profile (as fresh points are) removes that jump but leaves the scatter
+// (16-run mean 1.64; moving, 16 heights: 1.53); a Poisson operator that blocks the faces inside
+// the plate and takes the plate's rigid velocity as their flux (HYPRE; the pressure then jumps
+// across the plate with no leak) narrows it a little (1.19–2.10, mean 1.68). Both are on the
+// branch experiment-blocked-rigid-flux, not here. The scatter therefore lies in the velocity's
+// ghost points at a plate two cells thick, and it shrinks only with h (the test below).
 // Two variants of the ghost points that did not change the 16-height mean (1.47): image points
 // at least one cell out (u_G = u_w − (d/ℓ)(u_IP − u_w), ℓ = max(d, h): 1.49), and fresh points
 // interpolated along (x − BI)/d instead of the mean normal at an edge (unchanged to 1e-3).
