@@ -550,7 +550,7 @@ TEST(PlateTest, TranslatingPlateAtTheMothResolutionMatchesDickinson1999) {
 //   c/h  8 (2 cells):  1.94 1.29 1.19 1.61  [1.51, ±25 %]
 //   c/h 16 (4 cells):  1.62 1.83 1.95 1.61  [1.75, ±10 %]
 //   c/h 32 (8 cells):  1.93 1.97 1.97 1.90  [1.94, ±2 %]
-//   c/h 64 (16 cells): 2.06 at height 0 (the walls 2.08)
+//   c/h 64 (16 cells): 2.05 2.05 2.07 (heights 0, ¼, ½)  [2.06, ±0.4 %]
 // So the method converges for a thin plate, slowly (the mean's steps 0.24, 0.19, ≈ 0.12), and at
 // the moth's resolution the plate's lift depends on where its edges sit in their cells by ±25 %,
 // 27 % short of the converged value on average (15 % at c/h 16, the moth at 128³). The moth's own
@@ -569,9 +569,12 @@ TEST(PlateTest, TranslatingPlateAtTheMothResolutionMatchesDickinson1999) {
 // cross the grid in every direction, does not see the phase: its 64³ hover with the hinge moved
 // by ¼, ½, ¾ h in z or ½ h in x gives wingbeat 2 within ±0.8 % (0.523–0.531 W against 0.525).
 // At fixed c/h 8 the thickness does not change the 16-height mean (2.5 cells: 1.46, 3 cells:
-// 1.46). At t/c 0.125, 16 heights: c/h 16 (2 cells thick, the moth's wings at 128³) 1.60
-// (1.47–1.75), c/h 32 (4 cells) 1.86 (1.81–1.92). So the wings carry ≈ 0.71 of their converged
-// lift at 64³ and ≈ 0.86 at 128³, as far as this 2D section tells. The revolving plate (3D) at
+// 1.46). At t/c 0.125: c/h 16 (2 cells thick, the moth's wings at 128³, 16 heights) 1.60
+// (1.47–1.75), c/h 32 (4 cells, 16 heights) 1.86 (1.81–1.92), c/h 64 (8 cells, 4 heights) 2.01
+// (±0.7 %). The means' steps shrink by 1.3–1.7 per halving of h (an order ≈ 0.4–0.8), so the
+// limits lie at or above the c/h 64 values (Richardson on the last two: ≈ 2.2–2.3). So the
+// wings carry ≈ 0.65–0.71 of their converged lift at 64³ and ≈ 0.73–0.80 at 128³, as far as this
+// 2D section tells. The revolving plate (3D) at
 // c/h 8 at heights 0, ¼, ½, ¾: C_L 1.08, 0.88, 0.90, 0.94 (walls 1.15, 0.67, 0.99, 1.32).
 // The plate at rest in a stream (PLATE_GRID_SPEED=0: no fresh or dead points) shows the same
 // scatter: at c/h 8, its path shifted by 0, ¼, ½, ¾ h in x and in z (16 runs), C_L 0.95–1.99,
