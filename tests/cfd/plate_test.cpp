@@ -550,7 +550,7 @@ TEST(PlateTest, TranslatingPlateAtTheMothResolutionMatchesDickinson1999) {
 //   c/h  8 (2 cells):  1.94 1.29 1.19 1.61  [1.51, ±25 %]
 //   c/h 16 (4 cells):  1.62 1.83 1.95 1.61  [1.75, ±10 %]
 //   c/h 32 (8 cells):  1.93 1.97 1.97 1.90  [1.94, ±2 %]
-//   c/h 64 (16 cells): 2.05 2.05 2.07 (heights 0, ¼, ½)  [2.06, ±0.4 %]
+//   c/h 64 (16 cells): 2.05 2.05 2.07 2.08  [2.06, ±0.6 %]
 // So the method converges for a thin plate, slowly (the mean's steps 0.24, 0.19, ≈ 0.12), and at
 // the moth's resolution the plate's lift depends on where its edges sit in their cells by ±25 %,
 // 27 % short of the converged value on average (15 % at c/h 16, the moth at 128³). The moth's own
