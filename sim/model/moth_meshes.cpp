@@ -65,7 +65,7 @@ TriangleMesh WingMesh(const MothModel& model, int stations, int edge_segments) {
   TriangleMesh mesh;
   mesh.name = "wing";
   const double half_t = wing.thickness_m / 2;
-  // Per station a convex section, clockwise seen from the tip: square edges are the four corners
+  // Per station a convex section, its vertices in order around it: square edges are the four corners
   // (leading edge top/bottom, trailing edge bottom/top); round edges are half circles of the
   // thickness's diameter, each of EDGE_SEGMENTS segments, whose extremes are the leading and
   // trailing edges. Chords are kept at least a thickness long so that the tip closes without
