@@ -3,6 +3,7 @@
 // aerodynamics; the same D.json either way.
 #include <cstdio>
 #include <filesystem>
+#include <string>
 
 #include "app/cfd_moth_run.h"
 #include "app/commands.h"
@@ -22,9 +23,10 @@ struct DerivativesArgs {
   // for the quasi-steady ones, cfd::CfdDerivativeOptions for the CFD's).
   double delta_u_m_s = 0, delta_w_m_s = 0, delta_q_rad_s = 0;
   const CLI::Option* delta_options[3] = {nullptr, nullptr, nullptr};
-  int wingbeats = 2;
+  int wingbeats = 2, developed = 0;
   const CLI::Option* case_option = nullptr;
   const CLI::Option* wingbeats_option = nullptr;
+  const CLI::Option* developed_option = nullptr;
 };
 
 // The shipped fixed-body hover case of the data folder the moth model comes from:
@@ -90,6 +92,7 @@ int RunCfdDerivatives(DerivativesArgs args) {
   cfd::CfdDerivativeOptions options;
   ApplySteps(args, &options);
   options.wingbeats = args.wingbeats;
+  options.developed_wingbeats = args.developed;
   options.Check();
   const MothModel model = LoadMothModel(args.model_path);
   if (args.case_path.empty()) args.case_path = DefaultDerivativesCase(args.model_path);
@@ -97,16 +100,20 @@ int RunCfdDerivatives(DerivativesArgs args) {
   const cfd::Grid grid = c.MakeGrid();
   std::printf(
       "cfd derivatives of %s on %s: %d x %d x %d cells, dt %.4g s, %d wingbeats a run (the mean over the "
-      "last), 7 runs\n",
+      "last), 7 runs%s\n",
       args.model_path.c_str(), args.case_path.c_str(), grid.n(0), grid.n(1), grid.n(2), c.options.dt_s,
-      options.wingbeats);
-  static const char* kRunNames[7] = {"trim", "+du", "-du", "+dw", "-dw", "+dq", "-dq"};
+      options.wingbeats,
+      options.developed_wingbeats > 0
+          ? (", each from the hover flow developed over " + std::to_string(options.developed_wingbeats) + " wingbeats")
+                .c_str()
+          : ", each from rest");
+  static const char* kRunNames[8] = {"hover", "trim", "+du", "-du", "+dw", "-dw", "+dq", "-dq"};
   auto progress = [](int run, int runs, const cfd::CfdCycleMean& r) {
     std::printf(
-        "run %d/%d %-4s u %+.3g w %+.3g m/s q %+.3g rad/s: wings F_s (%.5e, %.5e) N M %.5e N m; body F_s "
+        "run %d/%d %-5s u %+.3g w %+.3g m/s q %+.3g rad/s: wings F_s (%.5e, %.5e) N M %.5e N m; body F_s "
         "(%.4e, %.4e) N M %.4e N m; %ld steps, %.1f s%s\n",
-        run + 1, runs, kRunNames[run], r.motion.u_m_s, r.motion.w_m_s, r.motion.q_rad_s, r.wings.x(), r.wings.y(),
-        r.wings.z(), r.body.x(), r.body.y(), r.body.z(), r.steps, r.wall_s,
+        run + 1, runs, kRunNames[run + 1], r.motion.u_m_s, r.motion.w_m_s, r.motion.q_rad_s, r.wings.x(),
+        r.wings.y(), r.wings.z(), r.body.x(), r.body.y(), r.body.z(), r.steps, r.wall_s,
         r.finite ? "" : " (the flow went non-finite)");
   };
   const cfd::CfdDerivativesSummary summary = cfd::CfdDerivatives(c, model, options, progress);
@@ -114,7 +121,7 @@ int RunCfdDerivatives(DerivativesArgs args) {
     std::printf("diverged: the CFD went non-finite; no derivatives, %s not written\n", args.out_path.c_str());
     return kCfdDivergedStatus;
   }
-  double wall_s = 0;
+  double wall_s = summary.developed.wall_s;
   for (const cfd::CfdCycleMean& r : summary.runs) wall_s += r.wall_s;
   PrintDerivatives(summary.derivatives, args.model_path);
   std::printf("  (wings only, as the quasi-steady derivatives; 7 runs in %.1f s)\n", wall_s);
@@ -127,8 +134,11 @@ int RunDerivatives(const DerivativesArgs& args) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // the CFD's progress lines appear as they happen
   if (args.aero != "quasi-steady" && args.aero != "cfd")
     throw InputError("--aero: expected quasi-steady or cfd, found '" + args.aero + "'");
-  if (args.aero == "quasi-steady" && (args.case_option->count() > 0 || args.wingbeats_option->count() > 0))
-    throw InputError(std::string(args.case_option->count() > 0 ? "--case" : "--wingbeats") +
+  if (args.aero == "quasi-steady" && (args.case_option->count() > 0 || args.wingbeats_option->count() > 0 ||
+                                      args.developed_option->count() > 0))
+    throw InputError(std::string(args.case_option->count() > 0       ? "--case"
+                                 : args.wingbeats_option->count() > 0 ? "--wingbeats"
+                                                                      : "--developed") +
                      ": only --aero cfd runs a CFD case");
   if (args.aero == "cfd") return RunCfdDerivatives(args);
   DerivativeOptions options;
@@ -168,6 +178,9 @@ Runner AddDerivativesCommand(CLI::App& app) {
   args->wingbeats_option =
       app.add_option("--wingbeats", args->wingbeats, "cfd: wingbeats a run; the cycle mean is over the last")
           ->capture_default_str();
+  args->developed_option = app.add_option(
+      "--developed", args->developed,
+      "cfd: wingbeats of hover flow to develop first; every run then continues from it (default 0: from rest)");
   return [args] { return RunDerivatives(*args); };
 }
 

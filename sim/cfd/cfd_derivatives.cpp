@@ -12,7 +12,8 @@ namespace hoverlab::cfd {
 void CfdDerivativeOptions::Check() const {
   DerivativeSteps::Check();
   if (wingbeats < 2)
-    throw InputError("wingbeats: expected at least 2 (the first wingbeat is the start-up of the flow from rest)");
+    throw InputError("wingbeats: expected at least 2 (the first wingbeat is the start-up of the flow or of the motion)");
+  if (developed_wingbeats < 0) throw InputError("developed wingbeats: expected 0 (from rest) or more");
 }
 
 MothCfdSetup PerturbedMothSetup(const MothCfdSetup& hover, const MothModel& model, const BodyMotion& motion) {
@@ -27,16 +28,22 @@ MothCfdSetup PerturbedMothSetup(const MothCfdSetup& hover, const MothModel& mode
   return s;
 }
 
-CfdCycleMean RunCfdCycleMean(const CfdCase& c, const MothModel& model, const BodyMotion& motion, int wingbeats) {
+CfdCycleMean RunCfdCycleMean(const CfdCase& c, const MothModel& model, const BodyMotion& motion, int wingbeats,
+                             const FlowState* from, FlowState* end_state) {
   assert(c.moth && wingbeats >= 1);
   const auto start = std::chrono::steady_clock::now();
   const long per_beat = std::lround(model.period_s / c.options.dt_s);
   assert(per_beat >= 1 && std::abs(model.period_s / c.options.dt_s - static_cast<double>(per_beat)) < 1e-6);
   const Grid grid = c.MakeGrid();
-  const MothCfdSetup setup = PerturbedMothSetup(*c.moth, model, motion);
+  MothCfdSetup setup = PerturbedMothSetup(*c.moth, model, motion);
+  if (from != nullptr) setup.motion_start_s = static_cast<double>(from->step) * c.options.dt_s;
   MothFlow flow(grid, c.boundaries, c.options, model, setup);
-  SetInitialCondition(c, grid, &flow.solver().state());
-  flow.Start();
+  if (from != nullptr) {
+    flow.Resume(*from, flow.MotionRecord());
+  } else {
+    SetInitialCondition(c, grid, &flow.solver().state());
+    flow.Start();
+  }
   CfdCycleMean result;
   result.motion = motion;
   const long steps = wingbeats * per_beat, first_averaged = steps - per_beat + 1;
@@ -61,6 +68,8 @@ CfdCycleMean RunCfdCycleMean(const CfdCase& c, const MothModel& model, const Bod
     result.wings = wings / static_cast<double>(per_beat);
     result.body = body / static_cast<double>(per_beat);
   }
+  result.end_placement = flow.placement();
+  if (end_state != nullptr) *end_state = flow.solver().state();
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
@@ -71,9 +80,17 @@ CfdDerivativesSummary CfdDerivatives(const CfdCase& c, const MothModel& model, c
   constexpr int kRuns = 7;
   CfdDerivativesSummary summary;
   bool diverged = false;
+  FlowState developed;
+  const FlowState* from = nullptr;
+  if (options.developed_wingbeats > 0) {
+    summary.developed = RunCfdCycleMean(c, model, BodyMotion{}, options.developed_wingbeats, nullptr, &developed);
+    diverged = !summary.developed.finite;
+    if (progress) progress(-1, kRuns, summary.developed);
+    from = &developed;
+  }
   auto mean = [&](const BodyMotion& motion) {
     if (diverged) return Eigen::Vector3d::Constant(CfdCycleMean::kNaN).eval();
-    summary.runs.push_back(RunCfdCycleMean(c, model, motion, options.wingbeats));
+    summary.runs.push_back(RunCfdCycleMean(c, model, motion, options.wingbeats, from));
     const CfdCycleMean& run = summary.runs.back();
     diverged = !run.finite;
     if (progress) progress(static_cast<int>(summary.runs.size()) - 1, kRuns, run);

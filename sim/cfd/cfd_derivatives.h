@@ -10,6 +10,9 @@
 // about the hinge are averaged over the last of N wingbeats (the first is the start-up of the
 // flow from rest). These are what the quasi-steady derivatives measure: the wing pair alone (the
 // blade elements have no body); the body's cycle means are reported beside them.
+// Or (CfdDerivativeOptions::developed_wingbeats) every run continues from the hover flow developed
+// over a few wingbeats, so that the means are of a wake that has grown, not of the second wingbeat
+// after a start from rest.
 #pragma once
 
 #include <Eigen/Core>
@@ -18,6 +21,8 @@
 #include <vector>
 
 #include "sim/cfd/case_file.h"
+#include "sim/cfd/flow_state.h"
+#include "sim/cfd/moth_bodies.h"
 #include "sim/flight/derivatives.h"
 #include "sim/model/moth_model.h"
 
@@ -42,6 +47,11 @@ struct CfdDerivativeOptions : DerivativeSteps {
     delta_q_rad_s = 3.0;
   }
   int wingbeats = 2;   // per run; the cycle mean is over the last (≥ 2: the first is start-up)
+  // 0: every run starts from rest. N > 0: the hover flow first develops over N wingbeats, and all
+  // seven runs (the trim's too, so that the seven means are of the same age of the wake) continue
+  // from it for `wingbeats` wingbeats each, their motions starting there from the hover posture
+  // (the perturbation starts at once; its start-up falls in the first of them, outside the mean).
+  int developed_wingbeats = 0;
   void Check() const;  // throws InputError
 };
 
@@ -61,19 +71,26 @@ struct CfdCycleMean {
   Eigen::Vector3d body = Eigen::Vector3d::Constant(kNaN);
   long steps = 0;     // steps taken
   double wall_s = 0;  // the run's wall time
+  MothPlacement end_placement;  // where the moth was at the last step
 };
 
-// Runs case C (which has a moth) from rest with its moth in MOTION (PerturbedMothSetup) for
-// WINGBEATS wingbeats of MODEL. C's time step divides the wingbeat (asserted: callers check input).
-CfdCycleMean RunCfdCycleMean(const CfdCase& c, const MothModel& model, const BodyMotion& motion, int wingbeats);
+// Runs case C (which has a moth) with its moth in MOTION (PerturbedMothSetup) for WINGBEATS
+// wingbeats of MODEL: from rest, or, given FROM, continuing from that flow (a fixed or prescribed
+// moth's field at step n, as RunCfdCycleMean leaves it in END_STATE), the motion starting at tⁿ from the
+// hover posture. END_STATE (may be null) receives the flow at the end. C's time step divides the
+// wingbeat (asserted: callers check input).
+CfdCycleMean RunCfdCycleMean(const CfdCase& c, const MothModel& model, const BodyMotion& motion, int wingbeats,
+                             const FlowState* from = nullptr, FlowState* end_state = nullptr);
 
 struct CfdDerivativesSummary {
   AeroDerivatives derivatives;     // aero "cfd"; meaningful only when completed
+  CfdCycleMean developed;          // the developing hover flow (developed_wingbeats > 0), its last wingbeat
   std::vector<CfdCycleMean> runs;  // trim, +δu, −δu, +δw, −δw, +δq, −δq, as far as they went
   bool completed = false;          // all seven runs stayed finite
 };
 
-// After each run: its index (0-based), the number of runs, and its result.
+// After each run: its index (0-based; −1 for the developing hover flow), the number of runs, and
+// its result.
 using CfdRunProgress = std::function<void(int run, int runs, const CfdCycleMean& result)>;
 
 // The seven runs and the central differences. A run that goes non-finite ends the procedure

@@ -42,6 +42,9 @@ struct MothCfdSetup {
   // initial tilt) at t = 0, hinge velocity (x, z) in the lab and pitch rate, both constant.
   Eigen::Vector2d velocity_m_s = Eigen::Vector2d::Zero();
   double pitch_rate_rad_s = 0;
+  // The time the prescribed motion starts from the hover posture (a run continued from a
+  // developed flow, cfd_derivatives.h); not a case-file key.
+  double motion_start_s = 0;
   double initial_tilt_deg = 0;
   double wing_thickness_cells = 2;
   MothMeshOptions mesh;  // wing_thickness_m is set from the grid (WingThickness)

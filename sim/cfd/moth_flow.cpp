@@ -43,12 +43,13 @@ MothPlacement PrescribedPlacement(const MothModel& model, const MothCfdSetup& se
   const Eigen::Vector2d v = moving ? setup.velocity_m_s : Eigen::Vector2d::Zero();
   const double q = moving ? setup.pitch_rate_rad_s : 0.0;
   const double tilt = setup.initial_tilt_deg * std::numbers::pi / 180;
+  const double tau = moving ? time_s - setup.motion_start_s : 0.0;
   MothPlacement p;
-  p.hinge_m = setup.hinge_m + Eigen::Vector3d(v.x(), 0, v.y()) * time_s;
+  p.hinge_m = setup.hinge_m + Eigen::Vector3d(v.x(), 0, v.y()) * tau;
   p.hinge_velocity_m_s = v;
-  p.body_pitch_rad = model.body_pitch_rad + tilt + q * time_s;
+  p.body_pitch_rad = model.body_pitch_rad + tilt + q * tau;
   p.body_pitch_rate_rad_s = q;
-  p.stroke_plane_rad = model.stroke_plane_rad + tilt + q * time_s;
+  p.stroke_plane_rad = model.stroke_plane_rad + tilt + q * tau;
   p.stroke_plane_rate_rad_s = q;
   return p;
 }

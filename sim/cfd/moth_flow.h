@@ -30,9 +30,9 @@ namespace hoverlab::cfd {
 // case diverged within 40 steps (measured), and the oscillating sphere's force was noisier.
 CfdOptions ForMovingBodies(CfdOptions options);
 
-// The placement of a moth that is not free at time T_S: hinge at hinge_m + v t, body and stroke
-// plane at their hover angles (plus the initial tilt) + q t, rates v and q, no accelerations
-// (v = 0, q = 0 for a fixed moth).
+// The placement of a moth that is not free at time T_S: hinge at hinge_m + v τ, body and stroke
+// plane at their hover angles (plus the initial tilt) + q τ, τ = t − motion_start_s, rates v and
+// q, no accelerations (v = 0, q = 0 for a fixed moth).
 MothPlacement PrescribedPlacement(const MothModel& model, const MothCfdSetup& setup, double time_s);
 
 struct MothStepRecord {

@@ -48,6 +48,8 @@ TEST(DerivativesCliTest, BadCfdRequestsExitWith2AndWriteNothing) {
       {"--aero cfd --case " + hover + " --wingbeats 1", "wingbeats"},
       {"--aero quasi-steady --case " + hover, "--case: only --aero cfd"},
       {"--wingbeats 3", "--wingbeats: only --aero cfd"},
+      {"--developed 2", "--developed: only --aero cfd"},
+      {"--aero cfd --case " + hover + " --developed -1", "developed wingbeats"},
       {"--aero navier-stokes", "--aero"},
   };
   for (const Refusal& r : refusals) {

@@ -46,6 +46,57 @@ TEST(CfdDerivativesTest, PerturbedMotionIsTheStrokePlaneVelocityInTheLab) {
   CfdDerivativeOptions no_step;
   no_step.delta_q_rad_s = -0.01;
   EXPECT_THROW(no_step.Check(), InputError);
+  CfdDerivativeOptions negative;
+  negative.developed_wingbeats = -1;
+  EXPECT_THROW(negative.Check(), InputError);
+}
+
+// A motion that starts at t₀ (a run continued from a developed flow) starts there from the hover
+// posture: at t₀ + τ it is where a motion from t = 0 is at τ, to round-off of the sums.
+TEST(CfdDerivativesTest, AMotionStartingLaterStartsFromTheHoverPosture) {
+  const CfdCase c = TinyHoverCase();
+  MothCfdSetup from_zero = PerturbedMothSetup(*c.moth, Trimmed(), BodyMotion{0.3, -0.1, 3.0});
+  MothCfdSetup later = from_zero;
+  later.motion_start_s = 0.04;
+  const MothPlacement at_start = PrescribedPlacement(Trimmed(), later, 0.04);
+  EXPECT_EQ(at_start.hinge_m, c.moth->hinge_m);
+  EXPECT_EQ(at_start.body_pitch_rad, Trimmed().body_pitch_rad);
+  EXPECT_EQ(at_start.stroke_plane_rad, Trimmed().stroke_plane_rad);
+  const double tau = 3 * c.options.dt_s;
+  const MothPlacement a = PrescribedPlacement(Trimmed(), later, 0.04 + tau);
+  const MothPlacement b = PrescribedPlacement(Trimmed(), from_zero, tau);
+  EXPECT_LT((a.hinge_m - b.hinge_m).norm(), 1e-17);
+  EXPECT_NEAR(a.body_pitch_rad, b.body_pitch_rad, 1e-15);
+  EXPECT_NEAR(a.stroke_plane_rad, b.stroke_plane_rad, 1e-15);
+  EXPECT_EQ(a.hinge_velocity_m_s, b.hinge_velocity_m_s);
+  EXPECT_EQ(a.body_pitch_rate_rad_s, b.body_pitch_rate_rad_s);
+}
+
+// The hover flow continued from its state after one wingbeat, in the zero motion, is the
+// uninterrupted hover flow's second wingbeat bit for bit (MothFlow::Resume): the developed runs
+// of CfdDerivatives see the flow the trim run made.
+TEST(CfdDerivativesTest, ARunFromTheDevelopedFlowContinuesItBitForBit) {
+  const CfdCase c = TinyHoverCase();
+  FlowState developed;
+  const CfdCycleMean first = RunCfdCycleMean(c, Trimmed(), BodyMotion{}, 1, nullptr, &developed);
+  ASSERT_TRUE(first.finite);
+  EXPECT_EQ(developed.step, 80);
+  const CfdCycleMean continued = RunCfdCycleMean(c, Trimmed(), BodyMotion{}, 1, &developed);
+  const CfdCycleMean uninterrupted = RunCfdCycleMean(c, Trimmed(), BodyMotion{}, 2);
+  ASSERT_TRUE(continued.finite && uninterrupted.finite);
+  EXPECT_EQ(continued.steps, 80);
+  EXPECT_EQ(continued.wings, uninterrupted.wings);
+  EXPECT_EQ(continued.body, uninterrupted.body);
+  EXPECT_NE(continued.wings, first.wings);  // a different wingbeat's mean
+  // A perturbed run from the same state starts moving there: after its 80 steps the hinge is
+  // 80 dt of its velocity from where the trim holds it, and its mean differs from the trim's.
+  const CfdCycleMean faster = RunCfdCycleMean(c, Trimmed(), BodyMotion{0.3, 0, 0}, 1, &developed);
+  ASSERT_TRUE(faster.finite);
+  const MothCfdSetup moving = PerturbedMothSetup(*c.moth, Trimmed(), BodyMotion{0.3, 0, 0});
+  const Eigen::Vector2d v = moving.velocity_m_s;
+  const Eigen::Vector3d travelled = faster.end_placement.hinge_m - c.moth->hinge_m;
+  EXPECT_LT((travelled - 80 * c.options.dt_s * Eigen::Vector3d(v.x(), 0, v.y())).norm(), 1e-15);
+  EXPECT_GT((faster.wings - continued.wings).head<2>().norm(), 1e-7);
 }
 
 TEST(CfdDerivativesTest, PrescribedMotionPlacesTheMothExactlyAndItsWallsMoveWithIt) {
