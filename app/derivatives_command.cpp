@@ -110,7 +110,7 @@ int RunCfdDerivatives(DerivativesArgs args) {
   static const char* kRunNames[8] = {"hover", "trim", "+du", "-du", "+dw", "-dw", "+dq", "-dq"};
   auto progress = [](int run, int runs, const cfd::CfdCycleMean& r) {
     std::printf(
-        "run %d/%d %-5s u %+.3g w %+.3g m/s q %+.3g rad/s: wings F_s (%.5e, %.5e) N M %.5e N m; body F_s "
+        "run %d/%d %-4s u %+.3g w %+.3g m/s q %+.3g rad/s: wings F_s (%.5e, %.5e) N M %.5e N m; body F_s "
         "(%.4e, %.4e) N M %.4e N m; %ld steps, %.1f s%s\n",
         run + 1, runs, kRunNames[run + 1], r.motion.u_m_s, r.motion.w_m_s, r.motion.q_rad_s, r.wings.x(),
         r.wings.y(), r.wings.z(), r.body.x(), r.body.y(), r.body.z(), r.steps, r.wall_s,
