@@ -20,7 +20,6 @@ class CflWatch {
     if (cfl > 1 && first_above_one_ < 0) first_above_one_ = step;
   }
   double largest() const { return largest_; }
-  long first_step_above_one() const { return first_above_one_; }  // −1: never
   // One sentence for the divergence message.
   std::string Explain() const {
     char text[256];
@@ -36,7 +35,7 @@ class CflWatch {
 
  private:
   double largest_ = 0;
-  long first_above_one_ = -1;
+  long first_above_one_ = -1;  // −1: never
 };
 
 }  // namespace hoverlab

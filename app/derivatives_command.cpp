@@ -98,15 +98,15 @@ int RunCfdDerivatives(DerivativesArgs args) {
   if (args.case_path.empty()) args.case_path = DefaultDerivativesCase(args.model_path);
   const cfd::CfdCase c = LoadDerivativesCase(args, model);
   const cfd::Grid grid = c.MakeGrid();
+  const std::string start =
+      options.developed_wingbeats > 0
+          ? "each from the hover flow developed over " + std::to_string(options.developed_wingbeats) + " wingbeats"
+          : "each from rest";
   std::printf(
       "cfd derivatives of %s on %s: %d x %d x %d cells, dt %.4g s, %d wingbeats a run (the mean over the "
-      "last), 7 runs%s\n",
+      "last), 7 runs, %s\n",
       args.model_path.c_str(), args.case_path.c_str(), grid.n(0), grid.n(1), grid.n(2), c.options.dt_s,
-      options.wingbeats,
-      options.developed_wingbeats > 0
-          ? (", each from the hover flow developed over " + std::to_string(options.developed_wingbeats) + " wingbeats")
-                .c_str()
-          : ", each from rest");
+      options.wingbeats, start.c_str());
   static const char* kRunNames[8] = {"hover", "trim", "+du", "-du", "+dw", "-dw", "+dq", "-dq"};
   auto progress = [](int run, int runs, const cfd::CfdCycleMean& r) {
     std::printf(
@@ -124,7 +124,8 @@ int RunCfdDerivatives(DerivativesArgs args) {
   double wall_s = summary.developed.wall_s;
   for (const cfd::CfdCycleMean& r : summary.runs) wall_s += r.wall_s;
   PrintDerivatives(summary.derivatives, args.model_path);
-  std::printf("  (wings only, as the quasi-steady derivatives; 7 runs in %.1f s)\n", wall_s);
+  std::printf("  (wings only, as the quasi-steady derivatives; 7 runs%s in %.1f s)\n",
+              options.developed_wingbeats > 0 ? " and the developing hover flow" : "", wall_s);
   WriteFileAtomically(args.out_path, AeroDerivativesToJson(summary.derivatives));
   std::printf("wrote %s\n", args.out_path.c_str());
   return 0;
