@@ -18,6 +18,7 @@
 #include "sim/cfd/checkpoint.h"
 #include "sim/cfd/moth_flow.h"
 #include "sim/cfd/vtk_output.h"
+#include "sim/flight/stability_measure.h"
 
 namespace hoverlab::app {
 
@@ -35,6 +36,40 @@ long StepsPerWingbeat(const cfd::CfdCase& c, double period_s, const std::string&
                                         " s) is not a whole number of steps; cycle means need one");
   }
   return steps;
+}
+
+std::string DefaultHoverCase(const std::string& model_path) {
+  namespace fs = std::filesystem;
+  return (fs::path(model_path).parent_path().parent_path() / "cases" / "moth_hover_fixed.json")
+      .lexically_normal()
+      .string();
+}
+
+cfd::CfdCase LoadHoverCase(const std::string& case_path, bool case_given, const std::string& model_path,
+                           const MothModel& model, const std::string& who) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(case_path)) {
+    throw InputError::In(case_path, case_given ? "--case: no such file"
+                                               : "no such file: the default case of --aero cfd (cases/"
+                                                 "moth_hover_fixed.json beside the folder of the moth model); give "
+                                                 "--case FILE");
+  }
+  cfd::CfdCase c = cfd::LoadCfdCase(case_path);
+  if (!c.moth) {
+    throw InputError::In(case_path, "--case: the case has no \"moth\" section; " + who +
+                                        " fly the moth in a moth case (such as data/cases/moth_hover_fixed.json)");
+  }
+  if (c.moth->initial_tilt_deg != 0)
+    throw InputError::In(case_path, "moth.initial_tilt_deg: " + who + " start from the hover posture; expected 0");
+  StepsPerWingbeat(c, model.period_s, case_path, "the moth model " + model_path);
+  const std::string case_model = fs::absolute(c.moth->model_path).lexically_normal().string();
+  if (case_model != fs::absolute(model_path).lexically_normal().string())
+    std::printf("the case's moth model %s is replaced by --model %s\n", c.moth->model_path.c_str(), model_path.c_str());
+  if (c.moth->motion != cfd::MothCfdSetup::Motion::kFixed)
+    std::printf("the case's moth motion (%s) is replaced by %s' own\n", cfd::MothMotionName(c.moth->motion),
+                who.c_str());
+  c.moth->model_path = model_path;
+  return c;
 }
 
 int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, const MothCfdRunOptions& options) {
@@ -110,7 +145,7 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
     cfd::WriteCheckpoint(checkpoint, grid, dt, flow.solver().state(), flow.MotionRecord());
   };
   std::string outcome = "completed";
-  std::vector<double> fz;
+  std::vector<double> fz, stroke_plane_deg, body_pitch_deg, hinge_z_m;  // per step, as fz
   double largest_roll = 0, largest_yaw = 0, largest_side_force = 0;
   cfd::BodyAttitude attitude;
   int unconverged = 0;
@@ -132,6 +167,9 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
     const Eigen::Vector3d wings = r.parts[cfd::kMothLeftWing].force_N + r.parts[cfd::kMothRightWing].force_N;
     const Eigen::Vector3d body = r.parts[cfd::kMothBody].force_N;
     const cfd::MothPlacement& p = r.placement_now;
+    stroke_plane_deg.push_back(p.stroke_plane_rad * kDegPerRad);
+    body_pitch_deg.push_back(p.body_pitch_rad * kDegPerRad);
+    hinge_z_m.push_back(p.hinge_m.z());
     std::vector<double> row = {r.time_s,
                       r.force_N.x(),
                       r.force_N.z(),
@@ -191,9 +229,10 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
   const long last_step = first_step + static_cast<long>(fz.size());
   const long first_beat = (first_step + per_beat - 1) / per_beat, end_beat = last_step / per_beat;
   const long beats = std::max(0L, end_beat - first_beat);
-  auto mean_over = [&](long from_beat, long to_beat) {
+  auto mean_over = [&](long from_beat, long to_beat, const std::vector<double>& values = {}) {
+    const std::vector<double>& v = values.empty() ? fz : values;
     double sum = 0;
-    for (long n = from_beat * per_beat; n < to_beat * per_beat; ++n) sum += fz[n - first_step];
+    for (long n = from_beat * per_beat; n < to_beat * per_beat; ++n) sum += v[n - first_step];
     return sum / static_cast<double>((to_beat - from_beat) * per_beat);
   };
   std::ostringstream summary;
@@ -208,6 +247,25 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
     if (end_beat > after_first)
       summary << ",\n  \"mean_Fz_over_weight_after_first_wingbeat\": "
               << FormatNumber(mean_over(after_first, end_beat) / flow.weight_N());
+  }
+  if (c.moth->motion == cfd::MothCfdSetup::Motion::kFree && beats >= 1) {
+    // The free moth's wingbeat means (MODEL.md's stability measure is over the stroke plane's).
+    auto means = [&](const std::vector<double>& v) {
+      std::vector<double> m;
+      for (long b = first_beat; b < end_beat; ++b) m.push_back(mean_over(b, b + 1, v));
+      return m;
+    };
+    auto list = [](const std::vector<double>& m) {
+      std::string text = "[";
+      for (std::size_t i = 0; i < m.size(); ++i) text += (i > 0 ? ", " : "") + FormatNumber(m[i]);
+      return text + "]";
+    };
+    const std::vector<double> beta = means(stroke_plane_deg);
+    summary << ",\n  \"first_wingbeat\": " << first_beat << ",\n  \"wingbeat_mean_stroke_plane_deg\": " << list(beta)
+            << ",\n  \"wingbeat_mean_body_pitch_deg\": " << list(means(body_pitch_deg))
+            << ",\n  \"wingbeat_mean_hinge_z_m\": " << list(means(hinge_z_m));
+    if (first_beat == 0)  // over the wingbeats from t = 0: the measure of the study's Figs. 9 and 13
+      summary << ",\n  \"peak_stroke_plane_deviation_deg\": " << FormatNumber(PeakDeviationFromFirst(beta));
   }
   if (six_dof)
     summary << ",\n  \"dof\": 6,\n  \"final_body_roll_deg\": " << FormatNumber(attitude.roll_rad * kDegPerRad)

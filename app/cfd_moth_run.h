@@ -5,6 +5,7 @@
 #include <string>
 
 #include "sim/cfd/case_file.h"
+#include "sim/model/moth_model.h"
 
 namespace hoverlab::app {
 
@@ -15,6 +16,19 @@ inline constexpr int kCfdDivergedStatus = 3;
 // throws InputError naming CASE_PATH and time.dt_s when the wingbeat is not a whole number of
 // steps (WHOSE says whose wingbeat, in the message: "the scenario's moth").
 long StepsPerWingbeat(const cfd::CfdCase& c, double period_s, const std::string& case_path, const std::string& whose);
+
+// The shipped fixed-body hover case of the data folder the moth model comes from:
+// data/moth/MODEL.json → data/cases/moth_hover_fixed.json (64³, 400 steps per wingbeat), the
+// default case of the CFD derivatives and the CFD trim.
+std::string DefaultHoverCase(const std::string& model_path);
+
+// The moth case that runs of MODEL (read from MODEL_PATH) in the hover posture use, checked before
+// any run: it gives the grid, fluid, time step, boundaries, initial field and the moth's hinge,
+// wing thickness and mesh; its moth model is replaced by MODEL_PATH (and said so) and its motion by
+// the caller's. CASE_GIVEN: whether the user named the case (else it is DefaultHoverCase). WHO
+// names the caller in messages ("the CFD derivatives"). Throws InputError naming the case.
+cfd::CfdCase LoadHoverCase(const std::string& case_path, bool case_given, const std::string& model_path,
+                           const MothModel& model, const std::string& who);
 
 // The VTK file of the fields at STEP: fields_NNNNNN.vtk.
 std::string FieldsFileName(long step);

@@ -2,7 +2,6 @@
 // blade elements (sim/flight/derivatives.h) or the CFD (sim/cfd/cfd_derivatives.h) as the
 // aerodynamics; the same D.json either way.
 #include <cstdio>
-#include <filesystem>
 #include <string>
 
 #include "app/cfd_moth_run.h"
@@ -14,8 +13,6 @@
 
 namespace hoverlab::app {
 namespace {
-
-namespace fs = std::filesystem;
 
 struct DerivativesArgs {
   std::string aero = "quasi-steady", model_path, out_path, case_path;
@@ -29,14 +26,6 @@ struct DerivativesArgs {
   const CLI::Option* developed_option = nullptr;
 };
 
-// The shipped fixed-body hover case of the data folder the moth model comes from:
-// data/moth/MODEL.json → data/cases/moth_hover_fixed.json (64³, 400 steps per wingbeat).
-std::string DefaultDerivativesCase(const std::string& model_path) {
-  return (fs::path(model_path).parent_path().parent_path() / "cases" / "moth_hover_fixed.json")
-      .lexically_normal()
-      .string();
-}
-
 void PrintDerivatives(const AeroDerivatives& d, const std::string& model_path) {
   std::printf("%s, %s, about the hinge in the stroke-plane frame\n", model_path.c_str(), d.aero.c_str());
   std::printf("  trim  F_s = (%.4e, %.4e) N   M = %.4e N m\n", d.trim_force_N.x(), d.trim_force_N.y(),
@@ -46,38 +35,6 @@ void PrintDerivatives(const AeroDerivatives& d, const std::string& model_path) {
   std::printf("  M_u %.4e  M_w %.4e  M_q %.4e\n", d.D_M(0, 0), d.D_M(0, 1), d.D_M(0, 2));
   std::printf("  (N/(m/s), N/(rad/s), N m/(m/s), N m/(rad/s); deltas %.3g m/s, %.3g m/s, %.3g rad/s)\n", d.delta_u_m_s,
               d.delta_w_m_s, d.delta_q_rad_s);
-}
-
-// The CFD case of the derivatives, checked before any run: it gives the grid, fluid, time step,
-// boundaries, initial field and the moth's hinge, wing thickness and mesh; the moth model is
-// --model (the case's own model is replaced, and said so) and its motion the prescribed ones.
-cfd::CfdCase LoadDerivativesCase(const DerivativesArgs& args, const MothModel& model) {
-  const std::string& path = args.case_path;
-  if (!fs::exists(path)) {
-    throw InputError::In(path, args.case_option->count() == 0
-                                   ? "no such file: the default case of --aero cfd (cases/moth_hover_fixed.json "
-                                     "beside the folder of the moth model); give --case FILE"
-                                   : "--case: no such file");
-  }
-  cfd::CfdCase c = cfd::LoadCfdCase(path);
-  if (!c.moth) {
-    throw InputError::In(path,
-                         "--case: the case has no \"moth\" section; the CFD derivatives fly the moth in a moth "
-                         "case (such as data/cases/moth_hover_fixed.json)");
-  }
-  if (c.moth->initial_tilt_deg != 0) {
-    throw InputError::In(path, "moth.initial_tilt_deg: the derivatives are taken about the hover posture; expected 0");
-  }
-  StepsPerWingbeat(c, model.period_s, path, "the moth model " + args.model_path);
-  const std::string case_model = fs::absolute(c.moth->model_path).lexically_normal().string();
-  if (case_model != fs::absolute(args.model_path).lexically_normal().string())
-    std::printf("the case's moth model %s is replaced by --model %s\n", c.moth->model_path.c_str(),
-                args.model_path.c_str());
-  if (c.moth->motion != cfd::MothCfdSetup::Motion::kFixed)
-    std::printf("the case's moth motion (%s) is replaced by the prescribed motions of the derivatives\n",
-                cfd::MothMotionName(c.moth->motion));
-  c.moth->model_path = args.model_path;
-  return c;
 }
 
 // STEPS with the steps the user gave.
@@ -95,8 +52,9 @@ int RunCfdDerivatives(DerivativesArgs args) {
   options.developed_wingbeats = args.developed;
   options.Check();
   const MothModel model = LoadMothModel(args.model_path);
-  if (args.case_path.empty()) args.case_path = DefaultDerivativesCase(args.model_path);
-  const cfd::CfdCase c = LoadDerivativesCase(args, model);
+  if (args.case_path.empty()) args.case_path = DefaultHoverCase(args.model_path);
+  const cfd::CfdCase c =
+      LoadHoverCase(args.case_path, args.case_option->count() > 0, args.model_path, model, "the CFD derivatives");
   const cfd::Grid grid = c.MakeGrid();
   const std::string start =
       options.developed_wingbeats > 0

@@ -20,7 +20,7 @@ std::vector<std::pair<CLI::App*, Runner>> RegisterCommands(CLI::App& app) {
       AddReconstructCommand);
   add("camera", "each camera's centre, orientation, principal point and distance from its DLT coefficients",
       AddCameraCommand);
-  add("trim", "adjust the moth model's named kinematic parameters to hover (quasi-steady aerodynamics)",
+  add("trim", "adjust the moth model to hover (quasi-steady: its named kinematic parameters; cfd: two of them and the weight)",
       AddTrimCommand);
   add("derivatives", "stability derivatives by central differences of cycle-averaged forces (the study's procedure)",
       AddDerivativesCommand);

@@ -147,7 +147,7 @@ endif()
 # validations (oscillating sphere, fixed-body hover; minutes).
 hoverlab_test_binary(cfd_moving_test LABEL unit
   SOURCES cfd/moving_body_test.cpp cfd/rigid_body_coupling_test.cpp cfd/six_dof_dynamics_test.cpp cfd/moth_case_test.cpp
-          cfd/moth_flow_test.cpp cfd/cfd_derivatives_test.cpp cfd/image_point_system_test.cpp
+          cfd/moth_flow_test.cpp cfd/cfd_derivatives_test.cpp cfd/cfd_trim_test.cpp cfd/image_point_system_test.cpp
   LIBS hoverlab_cfd)
 target_compile_definitions(cfd_moving_test PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 # Oscillating and coupled spheres: 10-15 minutes each on the 2-core machine, so `slow` (by hand).

@@ -29,6 +29,7 @@ add_library(hoverlab_cfd
   moth_case.cpp
   moth_flow.cpp
   cfd_derivatives.cpp
+  cfd_trim.cpp
   momentum_balance.cpp)
 find_package(OpenMP REQUIRED)
 target_link_libraries(hoverlab_cfd PUBLIC hoverlab_model hoverlab_flight OpenMP::OpenMP_CXX)

@@ -29,8 +29,11 @@ MothCfdSetup ParseMothSetup(const JsonObject& o, const std::filesystem::path& fo
   if (s.motion == MothCfdSetup::Motion::kPrescribed) {
     if (o.Has("velocity_m_s")) s.velocity_m_s = o.Vector2("velocity_m_s");
     s.pitch_rate_rad_s = o.Number("pitch_rate_rad_s", 0.0);
+  } else if (s.motion == MothCfdSetup::Motion::kFree) {
+    if (o.Has("velocity_m_s")) s.velocity_m_s = o.Vector2("velocity_m_s");  // the hinge's at t = 0
+    if (o.Has("pitch_rate_rad_s")) o.Fail("pitch_rate_rad_s", "only a prescribed motion has one");
   } else if (o.Has("velocity_m_s") || o.Has("pitch_rate_rad_s")) {
-    o.Fail(o.Has("velocity_m_s") ? "velocity_m_s" : "pitch_rate_rad_s", "only a prescribed motion has one");
+    o.Fail(o.Has("velocity_m_s") ? "velocity_m_s" : "pitch_rate_rad_s", "only a prescribed or free motion has one");
   }
   if (o.Has("controller")) {
     if (s.motion != MothCfdSetup::Motion::kFree) o.Fail("controller", "only a free moth has a controller");
@@ -72,6 +75,7 @@ nlohmann::json MothSetupToJson(const MothCfdSetup& s) {
     j["pitch_rate_rad_s"] = s.pitch_rate_rad_s;
   }
   if (s.motion == MothCfdSetup::Motion::kFree) {
+    j["velocity_m_s"] = {s.velocity_m_s.x(), s.velocity_m_s.y()};
     nlohmann::json c;
     c["type"] = ControllerTypeName(s.controller.type);
     if (s.controller.type == ControllerType::kNeurosensory) {

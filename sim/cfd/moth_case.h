@@ -8,9 +8,11 @@
 //                                                            6 = the body free in space, the stroke
 //                                                            plane on the hinge about its y axis
 //                                                            (six_dof_dynamics.h); default 3
-//             "velocity_m_s": [vx, vz], "pitch_rate_rad_s": q,   prescribed only: the hinge moves at
+//             "velocity_m_s": [vx, vz], "pitch_rate_rad_s": q,   prescribed: the hinge moves at
 //                                                            this lab velocity, body and stroke plane
-//                                                            pitch together at q about the hinge
+//                                                            pitch together at q about the hinge;
+//                                                            free: the hinge's velocity at t = 0
+//                                                            (velocity only; default at rest)
 //             "controller": { "type": "open_loop" | "idealised" | "neurosensory",
 //                             "G_C_star", "G_V_star", "t_C_star", "t_V_star" },   free only
 //             "initial_tilt_deg": 0,                         pitch-up of body and wings at t = 0
@@ -39,7 +41,9 @@ struct MothCfdSetup {
   ControllerSettings controller;  // free motion only
   int dof = 3;                    // free motion only: 3 (CoupledMothFlight) or 6 (CoupledMothFlight6Dof)
   // Prescribed motion (the CFD derivatives, cfd_derivatives.h): from the hover posture (plus the
-  // initial tilt) at t = 0, hinge velocity (x, z) in the lab and pitch rate, both constant.
+  // initial tilt) at t = 0, hinge velocity (x, z) in the lab and pitch rate, both constant. Free
+  // motion: the hinge velocity at t = 0 (a moth released from rest at phase 0 drifts at minus the
+  // mean of its within-wingbeat velocity oscillation; data/cases/PROVENANCE.md).
   Eigen::Vector2d velocity_m_s = Eigen::Vector2d::Zero();
   double pitch_rate_rad_s = 0;
   // The time the prescribed motion starts from the hover posture (a run continued from a

@@ -26,12 +26,14 @@ MothFlow::MothFlow(const Grid& grid, const Boundaries& bc, const CfdOptions& opt
   if (setup.motion == MothCfdSetup::Motion::kFree && setup.dof == 6) {
     const MassProperties mass = ComputeMassProperties(model);
     flight6_ = std::make_unique<CoupledMothFlight6Dof>(MakeSixDofMothModel(MakeCfdFlightModel(model, mass), mass),
-                                                       setup.controller, tilt, setup.hinge_m, options.dt_s);
+                                                       setup.controller, tilt, setup.hinge_m, options.dt_s,
+                                                       setup.velocity_m_s);
     placement_ = SixDofMothPlacement(flight6_->state(), flight6_->Evaluate(loads6_).derivative);
   } else if (setup.motion == MothCfdSetup::Motion::kFree) {
     flight_ =
         std::make_unique<CoupledMothFlight>(MakeCfdFlightModel(model, ComputeMassProperties(model)), setup.controller,
-                                            tilt, Eigen::Vector2d(setup.hinge_m.x(), setup.hinge_m.z()), options.dt_s);
+                                            tilt, Eigen::Vector2d(setup.hinge_m.x(), setup.hinge_m.z()), options.dt_s,
+                                            setup.velocity_m_s);
     placement_ = PlacementOf(flight_->state(), flight_->Evaluate(loads_).derivative);
   } else {
     placement_ = PrescribedPlacement(model, setup, 0);

@@ -117,7 +117,8 @@ ReducedModel MakeCfdFlightModel(const MothModel& moth, const MassProperties& mas
 }
 
 CoupledMothFlight::CoupledMothFlight(const ReducedModel& model, const ControllerSettings& controller,
-                                     double initial_tilt_rad, const Eigen::Vector2d& hinge_m, double dt_s)
+                                     double initial_tilt_rad, const Eigen::Vector2d& hinge_m, double dt_s,
+                                     const Eigen::Vector2d& hinge_velocity_m_s)
     : model_(model),
       type_(controller.type),
       mode_(HingeModeOf(controller.type)),
@@ -129,6 +130,8 @@ CoupledMothFlight::CoupledMothFlight(const ReducedModel& model, const Controller
   state_ = ClosedLoopFlight<double>::InitialState(model_, type_, tilt);
   state_[kHingeX] = hinge_m.x();
   state_[kHingeZ] = hinge_m.y();
+  state_[kHingeXRate] = hinge_velocity_m_s.x();
+  state_[kHingeZRate] = hinge_velocity_m_s.y();
   history_.Push(state_[kStrokePlane], state_[kStrokePlaneRate]);
 }
 
@@ -161,7 +164,8 @@ void CoupledMothFlight::Restore(const std::vector<double>& record) {
 }
 
 CoupledMothFlight6Dof::CoupledMothFlight6Dof(const SixDofMothModel& model, const ControllerSettings& controller,
-                                             double initial_tilt_rad, const Eigen::Vector3d& hinge_m, double dt_s)
+                                             double initial_tilt_rad, const Eigen::Vector3d& hinge_m, double dt_s,
+                                             const Eigen::Vector2d& hinge_velocity_m_s)
     : model_(model),
       type_(controller.type),
       mode_(HingeModeOf(controller.type)),
@@ -170,7 +174,10 @@ CoupledMothFlight6Dof::CoupledMothFlight6Dof(const SixDofMothModel& model, const
       history_(dt_s) {
   Perturbation<double> tilt;
   tilt.initial_tilt_rad = initial_tilt_rad;
-  state_ = SixDofStateFromPlanar(ClosedLoopFlight<double>::InitialState(model_.planar, type_, tilt));
+  FlightState<double> planar = ClosedLoopFlight<double>::InitialState(model_.planar, type_, tilt);
+  planar[kHingeXRate] = hinge_velocity_m_s.x();
+  planar[kHingeZRate] = hinge_velocity_m_s.y();
+  state_ = SixDofStateFromPlanar(planar);
   state_.segment<3>(kSixHinge) = hinge_m;
   const StrokePlanePitch beta = StrokePlanePitchOf(state_);
   history_.Push(beta.angle_rad, beta.rate_rad_s);

@@ -85,10 +85,12 @@ ReducedModel MakeCfdFlightModel(const MothModel& moth, const MassProperties& mas
 
 class CoupledMothFlight {
  public:
-  // The hover posture at rest, tilted by INITIAL_TILT (body and stroke plane together; with the
-  // idealised controller only the body), hinge at HINGE (x, z).
+  // The hover posture, tilted by INITIAL_TILT (body and stroke plane together; with the
+  // idealised controller only the body), hinge at HINGE (x, z) moving at HINGE_VELOCITY (lab x, z;
+  // no rotation).
   CoupledMothFlight(const ReducedModel& model, const ControllerSettings& controller, double initial_tilt_rad,
-                    const Eigen::Vector2d& hinge_m, double dt_s);
+                    const Eigen::Vector2d& hinge_m, double dt_s,
+                    const Eigen::Vector2d& hinge_velocity_m_s = Eigen::Vector2d::Zero());
 
   void Step(const HingeLoads& loads);
   const FlightState<double>& state() const { return state_; }
@@ -124,9 +126,11 @@ class CoupledMothFlight {
 
 class CoupledMothFlight6Dof {
  public:
-  // The initial state of CoupledMothFlight (the tilted hover posture at rest), hinge at HINGE.
+  // The initial state of CoupledMothFlight (the tilted hover posture, the hinge moving at
+  // HINGE_VELOCITY in the x–z plane), hinge at HINGE.
   CoupledMothFlight6Dof(const SixDofMothModel& model, const ControllerSettings& controller, double initial_tilt_rad,
-                        const Eigen::Vector3d& hinge_m, double dt_s);
+                        const Eigen::Vector3d& hinge_m, double dt_s,
+                        const Eigen::Vector2d& hinge_velocity_m_s = Eigen::Vector2d::Zero());
 
   void Step(const SixDofLoads& loads);
   const SixDofState& state() const { return state_; }

@@ -32,8 +32,11 @@ struct TrimResidual {
 
 Eigen::Vector3d TrimQuantities(const MothModel& model, const TrimOptions& options) {
   const WingLoads mean = CycleMeanLoads(model, BodyMotion{}, options.cycle_samples, options.aero);
-  const Eigen::Vector2d force_s(mean.force_N.x(), mean.force_N.z());
-  const Eigen::Vector2d force_lab = Rotate(model.stroke_plane_rad, force_s);
+  return HoverTrimQuantities(model, Eigen::Vector2d(mean.force_N.x(), mean.force_N.z()), mean.pitch_moment_Nm());
+}
+
+Eigen::Vector3d HoverTrimQuantities(const MothModel& model, const Eigen::Vector2d& force_s_N, double hinge_moment_Nm) {
+  const Eigen::Vector2d force_lab = Rotate(model.stroke_plane_rad, force_s_N);
   const MassProperties mp = ComputeMassProperties(model);
   const double m = mp.body_mass_kg + mp.wing_pair_mass_kg;
   const Eigen::Vector2d hinge_from_cm =
@@ -41,7 +44,7 @@ Eigen::Vector3d TrimQuantities(const MothModel& model, const TrimOptions& option
         mp.wing_pair_mass_kg * Rotate(model.stroke_plane_rad, mp.wing_pair_com_in_stroke_plane_m)) /
       m;
   // Pitch moments are invariant under the planar rotation, so the hinge moment carries over.
-  const double moment_cm = mean.pitch_moment_Nm() + hinge_from_cm.x() * force_lab.y() - hinge_from_cm.y() * force_lab.x();
+  const double moment_cm = hinge_moment_Nm + hinge_from_cm.x() * force_lab.y() - hinge_from_cm.y() * force_lab.x();
   return {force_lab.x(), force_lab.y(), moment_cm};
 }
 

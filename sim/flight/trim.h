@@ -38,6 +38,10 @@ struct TrimSummary {
 // The three cycle-mean quantities trim drives to (0, m g, 0): lab force (X, Z) and the pitch
 // moment about the centre of mass.
 Eigen::Vector3d TrimQuantities(const MothModel& model, const TrimOptions& options);
+// The same three from a cycle-mean force F̄_s (stroke-plane frame, N) and pitch moment about the
+// hinge (N·m) of the moth at the hover posture, whatever made them (the CFD trim,
+// sim/cfd/cfd_trim.h, passes its cycle means here).
+Eigen::Vector3d HoverTrimQuantities(const MothModel& model, const Eigen::Vector2d& force_s_N, double hinge_moment_Nm);
 
 // Returns the trimmed model; the summary says whether it converged (a non-converged trim is a
 // numerical outcome, not an exception).

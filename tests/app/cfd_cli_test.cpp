@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "core/csv.h"
 #include "tests/app/run_hoverlab.h"
@@ -167,6 +168,19 @@ TEST(CfdCliTest, AFreeMothWritesAForceRowPerStepAndItsCycleMeans) {
   for (const auto& row : forces.rows) sum += row[fz];
   const double lift = sum / 80 / summary["weight_N"].get<double>();
   EXPECT_NEAR(summary["last_wingbeat_mean_Fz_over_weight"].get<double>(), lift, 1e-9 * std::max(1.0, std::abs(lift)));
+  // The free moth's wingbeat means are those of forces.csv's columns (10 significant digits
+  // printed), and the stability measure is over them from the first: 0 with one wingbeat.
+  EXPECT_EQ(summary["first_wingbeat"], 0);
+  for (const auto& [key, column] : {std::pair{"wingbeat_mean_stroke_plane_deg", "stroke_plane_deg"},
+                                    std::pair{"wingbeat_mean_body_pitch_deg", "body_pitch_deg"},
+                                    std::pair{"wingbeat_mean_hinge_z_m", "hinge_z_m"}}) {
+    const std::size_t k = std::find(forces.header.begin(), forces.header.end(), column) - forces.header.begin();
+    double mean = 0;
+    for (const auto& row : forces.rows) mean += row[k] / 80;
+    ASSERT_EQ(summary[key].size(), 1u) << key;
+    EXPECT_NEAR(summary[key][0].get<double>(), mean, 1e-9 * std::max(1e-3, std::abs(mean))) << key;
+  }
+  EXPECT_EQ(summary["peak_stroke_plane_deviation_deg"], 0.0);
   // The effective case keeps the moth section.
   const auto effective = nlohmann::json::parse(testing::ReadText(dir.File("out/case.json")));
   EXPECT_EQ(effective["moth"]["motion"], "free");

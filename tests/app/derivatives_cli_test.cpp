@@ -1,6 +1,6 @@
-// hoverlab derivatives --aero cfd as a user runs it on the tiny moth case (tests/data, 24³ cells,
-// 80 steps per wingbeat): bad input refused with status 2 and nothing written, a flow that goes
-// non-finite stopped with status 3 and nothing written.
+// hoverlab derivatives --aero cfd and hoverlab trim --aero cfd as a user runs them on the tiny moth
+// case (tests/data, 24³ cells, 80 steps per wingbeat): bad input refused with status 2 and nothing
+// written, a flow that goes non-finite stopped with status 3 and nothing written.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -73,6 +73,42 @@ TEST(DerivativesCliTest, AFlowThatGoesNonFiniteExitsWith3AndWritesNothing) {
   EXPECT_NE(run.output.find("non-finite"), std::string::npos) << run.output;
   EXPECT_EQ(run.output.find("run 2/7"), std::string::npos) << "runs after the diverged one\n" << run.output;
   EXPECT_FALSE(std::filesystem::exists(dir.File("d.json")));
+}
+
+TEST(TrimCliTest, BadCfdTrimRequestsExitWith2AndWriteNothing) {
+  TempDir dir;
+  const std::string hover = TinyHoverCase(dir, "hover.json", [](nlohmann::json&) {});
+  const std::string tilted = dir.Write("tilted.json", testing::TinyMothCase());
+  const std::string cavity = std::string(HOVERLAB_DATA_DIR) + "/cases/cavity_re100.json";
+  const Refusal refusals[] = {
+      {"--aero cfd --case " + dir.File("nope.json"), "nope.json: --case: no such file"},
+      {"--aero cfd --case " + cavity, "no \"moth\" section"},
+      {"--aero cfd --case " + tilted, "moth.initial_tilt_deg"},
+      {"--aero cfd --case " + hover + " --wingbeats 1", "wingbeats"},
+      {"--aero cfd --case " + hover + " --iterations 0", "iterations"},
+      {"--aero cfd --case " + hover + " --tolerance 0", "tolerance"},
+      {"--case " + hover, "--case: only --aero cfd"},
+      {"--iterations 3", "--iterations: only --aero cfd"},
+      {"--aero lattice-boltzmann", "--aero"},
+  };
+  for (const Refusal& r : refusals) {
+    const auto run = RunHoverlab("trim --model " + kModel + " --out " + dir.File("t.json") + " " + r.args);
+    EXPECT_EQ(run.status, 2) << r.args << "\n" << run.output;
+    EXPECT_NE(run.output.find(r.expected), std::string::npos) << r.args << "\n" << run.output;
+    EXPECT_FALSE(std::filesystem::exists(dir.File("t.json"))) << r.args;
+  }
+}
+
+TEST(TrimCliTest, ACfdTrimThatGoesNonFiniteExitsWith3AndWritesNothing) {
+  TempDir dir;
+  const std::string c = TinyHoverCase(dir, "wild.json", [](nlohmann::json& j) {
+    j["initial"] = {{"type", "taylor_green"}, {"velocity_m_s", 200}, {"wavenumber_1_m", 39.27}};
+  });
+  const auto run = RunHoverlab("trim --aero cfd --model " + kModel + " --case " + c + " --out " + dir.File("t.json"));
+  EXPECT_EQ(run.status, 3) << run.output;
+  EXPECT_NE(run.output.find("non-finite"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("run 2:"), std::string::npos) << "runs after the diverged one\n" << run.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.File("t.json")));
 }
 
 }  // namespace

@@ -76,9 +76,13 @@ TEST(MothCaseTest, BadMothSectionsNameTheKey) {
   EXPECT_NE(LoadWithMoth("{" + free + ", \"dof\": 5}").find("moth.dof"), std::string::npos);
   EXPECT_NE(LoadWithMoth("{" + model + ", \"dof\": 6}").find("moth.dof"), std::string::npos);  // fixed body
   EXPECT_EQ(LoadWithMoth("{" + free + ", \"dof\": 6}"), "");
-  // A steady prescribed motion (the CFD derivatives): only it has a velocity and a pitch rate.
+  // A steady prescribed motion (the CFD derivatives) has a velocity and a pitch rate; a free moth
+  // only a velocity (the hinge's at t = 0); a body held fixed neither.
   EXPECT_NE(LoadWithMoth("{" + model + ", \"velocity_m_s\": [0.01, 0]}").find("moth.velocity_m_s"),
             std::string::npos);
+  EXPECT_EQ(LoadWithMoth("{" + free + ", \"velocity_m_s\": [0.12, 0.04]}"), "");
+  EXPECT_NE(LoadWithMoth("{" + free + ", \"pitch_rate_rad_s\": 1}").find("moth.pitch_rate_rad_s"), std::string::npos);
+  EXPECT_NE(LoadWithMoth("{" + free + ", \"velocity_m_s\": [0.12]}").find("moth.velocity_m_s"), std::string::npos);
   EXPECT_NE(LoadWithMoth("{" + model + ", \"motion\": \"prescribed\", \"controller\": {\"type\": \"idealised\"}}")
                 .find("moth.controller"),
             std::string::npos);

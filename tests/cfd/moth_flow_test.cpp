@@ -18,9 +18,10 @@ namespace {
 
 const std::string kTinyCase = std::string(HOVERLAB_DATA_DIR) + "/../tests/data/moth_tiny_case.json";
 
-std::vector<MothStepRecord> Fly(int dof, int steps) {
+std::vector<MothStepRecord> Fly(int dof, int steps, const Eigen::Vector2d& hinge_velocity = Eigen::Vector2d::Zero()) {
   CfdCase c = LoadCfdCase(kTinyCase);
   c.moth->dof = dof;
+  c.moth->velocity_m_s = hinge_velocity;
   const MothModel model = LoadMothModel(c.moth->model_path);
   const Grid grid = c.MakeGrid();
   MothFlow flow(grid, c.boundaries, c.options, model, *c.moth);
@@ -183,6 +184,33 @@ TEST(MothFlowTest, SixDofMothInTheTinyCaseFliesTheThreeDofPath) {
   EXPECT_LT((r.loads6.force_in_lab_N - r.force_N).norm(), 1e-15);
   EXPECT_LT((r.loads6.wing_moment_in_lab_Nm - r.parts[kMothLeftWing].moment_Nm - r.parts[kMothRightWing].moment_Nm).norm(),
             1e-18);
+}
+
+// Released moving ("velocity_m_s" of a free moth): the first placement's hinge velocity is the
+// given one in both couplings, the hinge's first step is v dt plus the O(dt²) of the accelerations,
+// and the 6DoF body still flies the 3DoF path (as above, to the same bounds' order).
+TEST(MothFlowTest, AFreeMothReleasedMovingStartsAtItsVelocityInBothCouplings) {
+  const CfdCase c = LoadCfdCase(kTinyCase);
+  const Eigen::Vector2d v(0.12, 0.04);
+  const std::vector<MothStepRecord> three = Fly(3, 10, v), six = Fly(6, 10, v), rest = Fly(3, 10);
+  for (int dof : {3, 6}) {
+    CfdCase moving = c;
+    moving.moth->dof = dof;
+    moving.moth->velocity_m_s = v;
+    const MothFlow flow(c.MakeGrid(), c.boundaries, c.options, LoadMothModel(c.moth->model_path), *moving.moth);
+    EXPECT_LT((flow.placement().hinge_velocity_m_s - v).norm(), 1e-15) << dof;
+    EXPECT_LT((flow.placement().hinge_m - c.moth->hinge_m).norm(), 1e-15) << dof;
+  }
+  const double dt = c.options.dt_s;
+  // Against the same moth released at rest: the hinges part at v t, to the small differences of
+  // the accelerations (the wall velocities differ by v: 0.3 % of the wings' speed).
+  for (int n = 0; n < 10; ++n) {
+    const double t = (n + 1) * dt;
+    const Eigen::Vector3d d = three[n].placement_now.hinge_m - rest[n].placement_now.hinge_m;
+    EXPECT_NEAR(d.x(), v.x() * t, 0.05 * v.x() * t) << n;
+    EXPECT_NEAR(d.z(), v.y() * t, 0.05 * v.y() * t) << n;
+    EXPECT_LT((three[n].placement_now.hinge_m - six[n].placement_now.hinge_m).norm(), 1e-9 * c.MakeGrid().min_width());
+  }
 }
 
 }  // namespace
