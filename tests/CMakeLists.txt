@@ -6,6 +6,11 @@ add_library(hoverlab_test_support STATIC support/synthetic_rig.cpp support/synth
 target_link_libraries(hoverlab_test_support PUBLIC hoverlab_calib GTest::gtest)
 hoverlab_target_defaults(hoverlab_test_support)
 
+# hoverlab_unit_tests builds only what `ctest -L unit` runs: every unit-labelled test binary (each
+# registers itself below) and, through app_test's dependency, the hoverlab executable. The sanitizer
+# build of scripts/run-tests.sh builds this target instead of everything.
+add_custom_target(hoverlab_unit_tests)
+
 # One test binary per library; every test carries a CTest label (unit, validation or slow).
 # PROCESSORS: the OpenMP threads a test keeps busy, so that `ctest -j` does not run two of them on
 # the same cores (two 2-thread cavity runs side by side on the 2-core machine took 3.5× as long,
@@ -23,6 +28,9 @@ function(hoverlab_test_binary name)
     list(APPEND properties ENVIRONMENT "${ARG_ENVIRONMENT}")
   endif()
   gtest_discover_tests(${name} PROPERTIES ${properties} DISCOVERY_TIMEOUT 60)
+  if(ARG_LABEL STREQUAL "unit")
+    add_dependencies(hoverlab_unit_tests ${name})
+  endif()
 endfunction()
 
 hoverlab_test_binary(core_test LABEL unit
