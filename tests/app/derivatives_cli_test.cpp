@@ -33,6 +33,18 @@ struct Refusal {
   std::string args, expected;  // the command line after the model and output, and what the message names
 };
 
+// COMMAND --model kModel --out OUT with each refusal's arguments: status 2, the message names what
+// it expects, OUT not written.
+template <std::size_t N>
+void ExpectRefused(const std::string& command, const std::string& out, const Refusal (&refusals)[N]) {
+  for (const Refusal& r : refusals) {
+    const auto run = RunHoverlab(command + " --model " + kModel + " --out " + out + " " + r.args);
+    EXPECT_EQ(run.status, 2) << command << " " << r.args << "\n" << run.output;
+    EXPECT_NE(run.output.find(r.expected), std::string::npos) << command << " " << r.args << "\n" << run.output;
+    EXPECT_FALSE(std::filesystem::exists(out)) << command << " " << r.args;
+  }
+}
+
 TEST(DerivativesCliTest, BadCfdRequestsExitWith2AndWriteNothing) {
   TempDir dir;
   const std::string hover = TinyHoverCase(dir, "hover.json", [](nlohmann::json&) {});
@@ -52,12 +64,7 @@ TEST(DerivativesCliTest, BadCfdRequestsExitWith2AndWriteNothing) {
       {"--aero cfd --case " + hover + " --developed -1", "developed wingbeats"},
       {"--aero navier-stokes", "--aero"},
   };
-  for (const Refusal& r : refusals) {
-    const auto run = RunHoverlab("derivatives --model " + kModel + " --out " + dir.File("d.json") + " " + r.args);
-    EXPECT_EQ(run.status, 2) << r.args << "\n" << run.output;
-    EXPECT_NE(run.output.find(r.expected), std::string::npos) << r.args << "\n" << run.output;
-    EXPECT_FALSE(std::filesystem::exists(dir.File("d.json"))) << r.args;
-  }
+  ExpectRefused("derivatives", dir.File("d.json"), refusals);
 }
 
 TEST(DerivativesCliTest, AFlowThatGoesNonFiniteExitsWith3AndWritesNothing) {
@@ -91,12 +98,7 @@ TEST(TrimCliTest, BadCfdTrimRequestsExitWith2AndWriteNothing) {
       {"--iterations 3", "--iterations: only --aero cfd"},
       {"--aero lattice-boltzmann", "--aero"},
   };
-  for (const Refusal& r : refusals) {
-    const auto run = RunHoverlab("trim --model " + kModel + " --out " + dir.File("t.json") + " " + r.args);
-    EXPECT_EQ(run.status, 2) << r.args << "\n" << run.output;
-    EXPECT_NE(run.output.find(r.expected), std::string::npos) << r.args << "\n" << run.output;
-    EXPECT_FALSE(std::filesystem::exists(dir.File("t.json"))) << r.args;
-  }
+  ExpectRefused("trim", dir.File("t.json"), refusals);
 }
 
 TEST(TrimCliTest, ACfdTrimThatGoesNonFiniteExitsWith3AndWritesNothing) {
