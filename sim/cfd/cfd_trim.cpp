@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <numbers>
 
 #include "core/input_error.h"
 #include "sim/flight/trim.h"
@@ -19,7 +20,7 @@ MothModel WithParameters(const MothModel& model, const std::vector<std::string>&
 // quasi-steady trim's own quantities; its cycle means are smooth in the parameters).
 Eigen::Matrix2d QuasiSteadyJacobian(const MothModel& model, const CfdTrimOptions& options,
                                     const std::vector<double>& p) {
-  constexpr double kStep = 0.5 * 3.14159265358979323846 / 180;
+  constexpr double kStep = 0.5 * std::numbers::pi / 180;
   const TrimOptions qs;
   Eigen::Matrix2d J;
   for (int j = 0; j < 2; ++j) {
