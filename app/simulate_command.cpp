@@ -133,6 +133,9 @@ int RunSimulate(const SimulateArgs& args) {
   summary["rms_aero_moment_change_Nm"] = rms_aero;
   summary["control_over_aero_moment_change"] = rms_aero > 0 ? rms_control / rms_aero : 0.0;
   summary["control_over_trim_aero_moment"] = rms_control / std::abs(model.trim_moment_Nm);
+  // With the periodic loads, the release that does not drift (reduced_model.h).
+  const Eigen::Vector2d zero_drift = ZeroDriftReleaseVelocity(model);
+  if (model.periodic_aero) summary["zero_drift_release_velocity_m_s"] = {zero_drift.x(), zero_drift.y()};
   summary["steps"] = run.steps;
 
   std::filesystem::create_directories(args.out_dir);
@@ -174,6 +177,11 @@ int RunSimulate(const SimulateArgs& args) {
   std::printf("peak stroke-plane tilt %.3f deg, body %.3f deg; growth rate %.4g /s (rightmost root, %s)\n",
               run.peak_tilt_rad * kDegPerRad, run.peak_body_tilt_rad * kDegPerRad, root.growth_rate_per_s(),
               root.refined ? "refined" : "collocation only");
+  if (model.periodic_aero) {
+    const Eigen::Vector2d& v = scenario.perturbation.release_velocity_m_s;
+    std::printf("periodic loads: released at (%.4f, %.4f) m/s; without drift: \"release_velocity_m_s\": [%.4f, %.4f]\n",
+                v.x(), v.y(), zero_drift.x(), zero_drift.y());
+  }
   if (run.diverged) std::printf("diverged at t/T = %.3f\n", run.diverged_at_s / model.period_s);
   std::printf("wrote %s/{timeseries.csv,cycles.csv,summary.json,pitch.png,torques.png}\n", args.out_dir.c_str());
   return 0;

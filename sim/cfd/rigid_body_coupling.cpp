@@ -125,13 +125,12 @@ CoupledMothFlight::CoupledMothFlight(const ReducedModel& model, const Controller
       gains_(GainsInSi(controller, model)),
       dt_s_(dt_s),
       history_(dt_s) {
-  Perturbation<double> tilt;
-  tilt.initial_tilt_rad = initial_tilt_rad;
-  state_ = ClosedLoopFlight<double>::InitialState(model_, type_, tilt);
+  Perturbation<double> release;
+  release.initial_tilt_rad = initial_tilt_rad;
+  release.release_velocity_m_s = hinge_velocity_m_s;
+  state_ = ClosedLoopFlight<double>::InitialState(model_, type_, release);
   state_[kHingeX] = hinge_m.x();
   state_[kHingeZ] = hinge_m.y();
-  state_[kHingeXRate] = hinge_velocity_m_s.x();
-  state_[kHingeZRate] = hinge_velocity_m_s.y();
   history_.Push(state_[kStrokePlane], state_[kStrokePlaneRate]);
 }
 
@@ -172,11 +171,10 @@ CoupledMothFlight6Dof::CoupledMothFlight6Dof(const SixDofMothModel& model, const
       gains_(GainsInSi(controller, model.planar)),
       dt_s_(dt_s),
       history_(dt_s) {
-  Perturbation<double> tilt;
-  tilt.initial_tilt_rad = initial_tilt_rad;
-  FlightState<double> planar = ClosedLoopFlight<double>::InitialState(model_.planar, type_, tilt);
-  planar[kHingeXRate] = hinge_velocity_m_s.x();
-  planar[kHingeZRate] = hinge_velocity_m_s.y();
+  Perturbation<double> release;
+  release.initial_tilt_rad = initial_tilt_rad;
+  release.release_velocity_m_s = hinge_velocity_m_s;
+  const FlightState<double> planar = ClosedLoopFlight<double>::InitialState(model_.planar, type_, release);
   state_ = SixDofStateFromPlanar(planar);
   state_.segment<3>(kSixHinge) = hinge_m;
   const StrokePlanePitch beta = StrokePlanePitchOf(state_);

@@ -33,13 +33,16 @@ class ClosedLoopFlight {
     history_.Push(state_[kStrokePlane], state_[kStrokePlaneRate]);
   }
 
-  // The hover posture at rest, tilted by the perturbation's initial pitch-up.
+  // The hover posture, tilted by the perturbation's initial pitch-up, the hinge moving at its
+  // release velocity (at rest by default).
   static FlightState<T> InitialState(const ReducedModel& model, ControllerType type,
                                      const Perturbation<T>& perturbation) {
     FlightState<T> y = FlightState<T>::Zero();
     y[kBodyPitch] = model.body_pitch0_rad + perturbation.initial_tilt_rad;
     y[kStrokePlane] = model.stroke_plane0_rad + T(0);
     if (type != ControllerType::kIdealised) y[kStrokePlane] += perturbation.initial_tilt_rad;
+    y[kHingeXRate] = perturbation.release_velocity_m_s.x();
+    y[kHingeZRate] = perturbation.release_velocity_m_s.y();
     return y;
   }
 

@@ -1,6 +1,9 @@
 // The perturbations of MODEL.md (a vortex-ring encounter, reduced to what the model can feel):
 //   - an initial pitch-up Δ of body and wings together: θ_b(0) = θ_b0 + Δ, θ_w(0) = θ_w0 + Δ, at
-//     rest (with the idealised controller the stroke plane is held at θ_w0, so only the body tilts);
+//     rest (with the idealised controller the stroke plane is held at θ_w0, so only the body tilts)
+//     or with the hinge released at a lab velocity v₀ (a moth flown with the time-periodic loads
+//     and released at rest at phase 0 drifts at minus the wingbeat mean of its within-wingbeat
+//     velocity oscillation; released at that velocity it does not; ZeroDriftReleaseVelocity);
 //   - a force and moment pulse added to the aerodynamics at the hinge,
 //       (F, M)(t) = (F_pulse, M_pulse) sin²(π (t − t_0)/w)  for t_0 ≤ t ≤ t_0 + w, zero otherwise,
 //     so that the amplitude is the peak, the impulse is amplitude × w/2, and the load is C¹ in time
@@ -19,6 +22,7 @@ namespace hoverlab {
 template <typename T>
 struct Perturbation {
   T initial_tilt_rad = T(0);
+  Eigen::Matrix<T, 2, 1> release_velocity_m_s = Eigen::Matrix<T, 2, 1>::Zero();  // hinge, lab (x, z), at t = 0
   Eigen::Matrix<T, 2, 1> pulse_force_in_lab_N = Eigen::Matrix<T, 2, 1>::Zero();
   T pulse_moment_Nm = T(0);
   T pulse_onset_s = T(0);

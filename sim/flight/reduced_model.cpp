@@ -1,6 +1,7 @@
 #include "sim/flight/reduced_model.h"
 
 #include <cmath>
+#include <vector>
 
 namespace hoverlab {
 
@@ -36,6 +37,28 @@ void SetEquilibriumTrim(ReducedModel* model) {
   model->trim_force_in_stroke_plane_N = Eigen::Vector2d(sw * m * g, cw * m * g);
   model->trim_hinge_torque_Nm = -model->body_mass_kg * g * e_b_z;
   model->trim_moment_Nm = model->wing_mass_kg * g * e_w_z - model->trim_hinge_torque_Nm;
+}
+
+Eigen::Vector2d ZeroDriftReleaseVelocity(const ReducedModel& model, int phases) {
+  if (!model.periodic_aero || phases < 1) return Eigen::Vector2d::Zero();
+  const double dt = model.period_s / phases;
+  std::vector<Eigen::Vector2d> force(phases);  // F_s at the midpoints (k + ½) dt
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (int k = 0; k < phases; ++k) {
+    force[k] = model.periodic_aero((k + 0.5) * dt, 0, 0, 0).head<2>();
+    mean += force[k] / phases;
+  }
+  const double c = std::cos(model.stroke_plane0_rad), s = std::sin(model.stroke_plane0_rad);
+  // V(t) = ∫₀ᵗ a': its trapezoidal mean over the nodes k dt, k = 0 … phases.
+  Eigen::Vector2d v = Eigen::Vector2d::Zero(), v_mean = Eigen::Vector2d::Zero();
+  for (int k = 0; k < phases; ++k) {
+    const Eigen::Vector2d f = force[k] - mean;
+    const Eigen::Vector2d a(c * f.x() - s * f.y(), s * f.x() + c * f.y());
+    const Eigen::Vector2d next = v + a * (dt / model.total_mass_kg());
+    v_mean += 0.5 * (v + next) / phases;
+    v = next;
+  }
+  return -v_mean;
 }
 
 }  // namespace hoverlab

@@ -54,4 +54,13 @@ ReducedModel MakeReducedModel(const MothModel& moth, const MassProperties& mass,
 // Sets F_s*, M* and T_wb* from MODEL.md's formulas for the model's masses and posture.
 void SetEquilibriumTrim(ReducedModel* model);
 
+// The hinge's lab velocity (x, z) at t = 0 (the centre of mass's, the moth being released without
+// rotating) whose wingbeat mean is zero when the whole moth is accelerated by the periodic loads at
+// the hover posture (u = w = q = 0):
+//   v₀ = −(1/T) ∫₀ᵀ ∫₀ᵗ R(θ_w0) (F_s(t') − F̄_s) / m dt' dt,
+// by the midpoint rule over PHASES samples. A moth released at rest drifts at −v₀ on average; the
+// CFD's free cases are released at the same quantity measured in the CFD (data/cases). Zero for
+// linearised aerodynamics (no within-wingbeat loads).
+Eigen::Vector2d ZeroDriftReleaseVelocity(const ReducedModel& model, int phases = 512);
+
 }  // namespace hoverlab

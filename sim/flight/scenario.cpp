@@ -73,6 +73,12 @@ ControllerSettings ReadController(const JsonObject& c) {
 PerturbationSpec ReadPerturbation(const JsonObject& p) {
   PerturbationSpec spec;
   if (p.Has("initial_tilt_deg")) spec.initial_tilt_deg = InRange(p, "initial_tilt_deg", -45, 45, "a tilt in degrees");
+  if (p.Has("release_velocity_m_s")) {
+    spec.release_velocity_m_s = p.Vector2("release_velocity_m_s");
+    if (!(spec.release_velocity_m_s.array().abs() <= kMaxReleaseSpeed_m_s).all())
+      p.Fail("release_velocity_m_s", "expected the hinge's velocity at release in m/s, each component within ±2 "
+                                     "(a hovering moth's)");
+  }
   if (p.Has("pulse")) {
     const JsonObject pulse = p.Object("pulse");
     PulseSpec s;
@@ -103,6 +109,7 @@ FlightRunOptions Scenario::RunOptions() const {
 Perturbation<double> Scenario::PerturbationInSi(double period_s) const {
   Perturbation<double> p;
   p.initial_tilt_rad = perturbation.initial_tilt_deg * kRadPerDeg;
+  p.release_velocity_m_s = perturbation.release_velocity_m_s;
   if (perturbation.pulse) {
     p.pulse_force_in_lab_N = perturbation.pulse->force_in_lab_N;
     p.pulse_moment_Nm = perturbation.pulse->moment_Nm;
@@ -162,6 +169,8 @@ nlohmann::ordered_json ScenarioToJson(const Scenario& s) {
   j["controller"] = c;
   nlohmann::ordered_json p;
   p["initial_tilt_deg"] = s.perturbation.initial_tilt_deg;
+  if (!s.perturbation.release_velocity_m_s.isZero())
+    p["release_velocity_m_s"] = {s.perturbation.release_velocity_m_s.x(), s.perturbation.release_velocity_m_s.y()};
   if (s.perturbation.pulse) {
     const PulseSpec& pulse = *s.perturbation.pulse;
     p["pulse"] = {{"force_N", {pulse.force_in_lab_N.x(), pulse.force_in_lab_N.y()}},

@@ -6,7 +6,7 @@
 //   {"name": "Case 1", "model": "../moth/manduca_trimmed.json",
 //    "derivatives": "../moth/derivatives_quasi_steady.json", "aerodynamics": "linearised",
 //    "controller": {"type": "neurosensory", "G_C_star": 0.2, "G_V_star": 0.1, "t_C_star": 0.1, "t_V_star": 1},
-//    "perturbation": {"initial_tilt_deg": 10,
+//    "perturbation": {"initial_tilt_deg": 10, "release_velocity_m_s": [0, 0],
 //                     "pulse": {"force_N": [0, 0], "moment_Nm": 1e-5, "onset_wingbeats": 1, "width_wingbeats": 1}},
 //    "duration_wingbeats": 20, "steps_per_wingbeat": 50, "divergence_cap_deg": 90, "notes": "..."}
 #pragma once
@@ -34,6 +34,7 @@ struct PulseSpec {
 
 struct PerturbationSpec {
   double initial_tilt_deg = 0;  // body and wings together, nose-up positive
+  Eigen::Vector2d release_velocity_m_s = Eigen::Vector2d::Zero();  // the hinge's lab (x, z) velocity at t = 0
   std::optional<PulseSpec> pulse;
 };
 
@@ -42,6 +43,9 @@ struct PerturbationSpec {
 inline constexpr double kMaxRateGainStar = 1.0;
 inline constexpr double kMaxAngleGainStar = 20.0;
 inline constexpr double kMaxLatencyStar = 100.0;
+// A release velocity (m/s, each lab component) is a hovering moth's: its within-wingbeat
+// oscillation is ≈ 0.1 m/s.
+inline constexpr double kMaxReleaseSpeed_m_s = 2.0;
 
 struct Scenario {
   std::string path;  // the file it came from

@@ -2,6 +2,7 @@
 // of the linearised cycle means (MODEL.md, "Quasi-steady, time-periodic").
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 
@@ -60,6 +61,43 @@ TEST(PeriodicQuasiSteadyTest, TheWingbeatShakesTheBodyAndTheStepIsConverged) {
   const FlightRun still = RunFlight(LoadScenarioModel(linear), linear.controller, linear.PerturbationInSi(model.period_s),
                                     linear.RunOptions());
   for (const auto& s : still.samples) EXPECT_NEAR(s.body_pitch_rad, model.body_pitch0_rad, 1e-9);
+}
+
+// The moth's centre of mass in the lab (MODEL.md: body at d_b in the body frame, wings at d_w in
+// the stroke-plane frame, both from the hinge).
+Eigen::Vector2d CentreOfMass(const ReducedModel& model, const FlightSample& f) {
+  const Eigen::Rotation2Dd body(f.body_pitch_rad), stroke_plane(f.stroke_plane_rad);
+  return Eigen::Vector2d(f.hinge_x_m, f.hinge_z_m) +
+         (model.body_mass_kg * (body * model.body_com_in_body_m) +
+          model.wing_mass_kg * (stroke_plane * model.wing_com_in_stroke_plane_m)) /
+             model.total_mass_kg();
+}
+
+TEST(PeriodicQuasiSteadyTest, ReleasedAtTheZeroDriftVelocityTheMothDoesNotDriftAway) {
+  // Released at rest at phase 0, the moth drifts at minus the wingbeat mean of its within-wingbeat
+  // velocity oscillation; released at ZeroDriftReleaseVelocity its centre of mass stays. (The
+  // hinge does not, in the first wingbeat: the body starts its pendulum swing about it.) v₀
+  // leaves out the loads' response to the motion (X_u u …), which the run has: at rest the drift
+  // is −v₀ to 15 %, released at v₀ it is below 5 % of |v₀|.
+  Scenario scenario = Hover("quasi-steady", "idealised");
+  const ReducedModel model = LoadScenarioModel(scenario);
+  const Eigen::Vector2d v0 = ZeroDriftReleaseVelocity(model);
+  ASSERT_GT(v0.norm(), 0.05);  // the oscillation is ≈ ±0.1 m/s (the CFD's moth: 0.12, 0.04 m/s)
+  auto first_wingbeat_mean_velocity = [&](const Eigen::Vector2d& release) {
+    Perturbation<double> perturbation = scenario.PerturbationInSi(model.period_s);
+    perturbation.release_velocity_m_s = release;
+    const FlightRun run = RunFlight(model, scenario.controller, perturbation, scenario.RunOptions());
+    EXPECT_FALSE(run.diverged);
+    EXPECT_NEAR(run.samples.front().u_m_s, (Eigen::Rotation2Dd(model.stroke_plane0_rad).inverse() * release).x(), 1e-15);
+    const FlightSample& a = run.samples.front();
+    const FlightSample& b = run.samples.at(scenario.steps_per_wingbeat);
+    const Eigen::Vector2d mean = (CentreOfMass(model, b) - CentreOfMass(model, a)) / (b.time_s - a.time_s);
+    return mean;
+  };
+  EXPECT_LT((first_wingbeat_mean_velocity(Eigen::Vector2d::Zero()) + v0).norm(), 0.15 * v0.norm());
+  EXPECT_LT(first_wingbeat_mean_velocity(v0).norm(), 0.05 * v0.norm());
+  // The linearised loads have no within-wingbeat oscillation to drift with.
+  EXPECT_EQ(ZeroDriftReleaseVelocity(LoadScenarioModel(Hover("linearised", "idealised"))), Eigen::Vector2d::Zero());
 }
 
 }  // namespace

@@ -53,7 +53,8 @@ TEST(ScenarioTest, EffectiveScenarioReloadsToTheSameScenario) {
   testing::TempDir dir;
   const Scenario a = LoadScenario(dir.Write(
       "a.json", Valid(R"({"type": "neurosensory", "G_C_star": 0.2, "G_V_star": 0.3, "t_C_star": 0.1, "t_V_star": 2})",
-                      "", R"({"initial_tilt_deg": 5, "pulse": {"force_N": [1e-3, 2e-3], "moment_Nm": 3e-5,
+                      "", R"({"initial_tilt_deg": 5, "release_velocity_m_s": [0.12, -0.04],
+                              "pulse": {"force_N": [1e-3, 2e-3], "moment_Nm": 3e-5,
                               "onset_wingbeats": 1, "width_wingbeats": 0.5}})")));
   const Scenario b = LoadScenario(dir.Write("b.json", ScenarioToJson(a).dump()));
   EXPECT_EQ(b.model_path, std::filesystem::absolute(a.model_path).lexically_normal().string());
@@ -66,6 +67,11 @@ TEST(ScenarioTest, EffectiveScenarioReloadsToTheSameScenario) {
   EXPECT_DOUBLE_EQ(si.pulse_onset_s, 0.04);
   EXPECT_DOUBLE_EQ(si.pulse_width_s, 0.02);
   EXPECT_DOUBLE_EQ(si.initial_tilt_rad, 5 * std::numbers::pi / 180);
+  EXPECT_EQ(si.release_velocity_m_s, Eigen::Vector2d(0.12, -0.04));
+  // Released at rest unless told: the key is then not written either.
+  const Scenario at_rest = LoadScenario(dir.Write("c.json", Valid(R"({"type": "idealised"})")));
+  EXPECT_EQ(at_rest.PerturbationInSi(0.04).release_velocity_m_s, Eigen::Vector2d::Zero());
+  EXPECT_FALSE(ScenarioToJson(at_rest)["perturbation"].contains("release_velocity_m_s"));
 }
 
 TEST(ScenarioTest, BadScenariosAreRefusedWithTheKeyPath) {
@@ -93,6 +99,9 @@ TEST(ScenarioTest, BadScenariosAreRefusedWithTheKeyPath) {
   expect(Refusal(Valid(ok, R"(, "aerodynamics": "cfd")")), "aerodynamics: expected \"linearised\" or \"quasi-steady\"");
   expect(Refusal(Valid(ok, R"(, "steps_per_wingbeat": 4)")), "steps_per_wingbeat");
   expect(Refusal(Valid(ok, "", R"({"initial_tilt_deg": 10, "tilt": 1})")), "perturbation.tilt: unknown key");
+  expect(Refusal(Valid(ok, "", R"({"release_velocity_m_s": [0.1, 0, 0]})")), "perturbation.release_velocity_m_s");
+  expect(Refusal(Valid(ok, "", R"({"release_velocity_m_s": [0.1, 3]})")),
+         "perturbation.release_velocity_m_s: expected the hinge's velocity at release in m/s");
   expect(Refusal(Valid(ok, "", R"({"pulse": {"width_wingbeats": 0}})")),
          "perturbation.pulse.width_wingbeats: expected a positive number");
   expect(Refusal(Valid(R"({"type": "neurosensory", "G_C_star": 0.2, "G_V_star": 0.1, "t_C_star": 0.1,
