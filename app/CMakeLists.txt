@@ -11,6 +11,7 @@ add_executable(hoverlab
   cfd_command.cpp
   cfd_moth_run.cpp
   simulate_command.cpp
+  flight_figures.cpp
   sweep_command.cpp
   mpi_world.cpp
   synth_command.cpp

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/cfl_watch.h"
+#include "app/flight_figures.h"
 #include "core/atomic_output.h"
 #include "core/csv_writer.h"
 #include "core/constants.h"
@@ -146,6 +147,7 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
   };
   std::string outcome = "completed";
   std::vector<double> fz, stroke_plane_deg, body_pitch_deg, hinge_z_m;  // per step, as fz
+  std::vector<FlightSample> pitch;                                      // per step, for pitch.png
   double largest_roll = 0, largest_yaw = 0, largest_side_force = 0;
   cfd::BodyAttitude attitude;
   int unconverged = 0;
@@ -170,6 +172,13 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
     stroke_plane_deg.push_back(p.stroke_plane_rad * kDegPerRad);
     body_pitch_deg.push_back(p.body_pitch_rad * kDegPerRad);
     hinge_z_m.push_back(p.hinge_m.z());
+    FlightSample sample;
+    sample.time_s = r.time_s;
+    sample.hinge_x_m = p.hinge_m.x();
+    sample.hinge_z_m = p.hinge_m.z();
+    sample.body_pitch_rad = p.body_pitch_rad;
+    sample.stroke_plane_rad = p.stroke_plane_rad;
+    pitch.push_back(sample);
     std::vector<double> row = {r.time_s,
                       r.force_N.x(),
                       r.force_N.z(),
@@ -281,10 +290,15 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
           << FormatNumber(std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count())
           << "\n}\n";
   outputs.Open((dir / "summary.json").string()) << summary.str();
+  // A free moth's pitch against t/T, as `hoverlab simulate` draws the reduced model's (Figs. 10–11).
+  const bool draw_pitch = c.moth->motion == cfd::MothCfdSetup::Motion::kFree && !pitch.empty();
+  if (draw_pitch)
+    WriteLinePlot(PitchFigure(pitch, period, MathGlEscaped(c.name) + ": pitch (CFD)"),
+                  outputs.Reserve((dir / "pitch.png").string()));
   outputs.Commit();
-  std::printf("%s at step %ld (t/T %.3f), %.3g s per wingbeat; wrote %s/forces.csv, summary.json\n", outcome.c_str(),
-              flow.solver().state().step, flow.solver().time_s() / period, per_step * steps_per_wingbeat,
-              out_dir.c_str());
+  std::printf("%s at step %ld (t/T %.3f), %.3g s per wingbeat; wrote %s/forces.csv, summary.json%s\n",
+              outcome.c_str(), flow.solver().state().step, flow.solver().time_s() / period,
+              per_step * steps_per_wingbeat, out_dir.c_str(), draw_pitch ? ", pitch.png" : "");
   return outcome == "completed" ? 0 : kCfdDivergedStatus;
 }
 

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "app/commands.h"
+#include "app/flight_figures.h"
 #include "core/atomic_output.h"
 #include "core/csv_writer.h"
 #include "core/constants.h"
@@ -24,28 +25,6 @@ namespace {
 struct SimulateArgs {
   std::string scenario_path, out_dir, model_path, derivatives_path;
 };
-
-// Figs. 10–11: pitch of the body, of the stroke plane and between them, in degrees against t/T.
-LinePlot PitchFigure(const FlightRun& run, double period_s, const std::string& title) {
-  LinePlot plot;
-  plot.title = title;
-  plot.x_label = "t/T";
-  plot.y_label = "pitch (deg)";
-  PlotSeries body{"body \\theta_b", {}, {}, "b-2"};
-  PlotSeries stroke{"stroke plane \\theta_w", {}, {}, "r-2"};
-  PlotSeries relative{"stroke plane re body \\theta_w - \\theta_b", {}, {}, "G-2"};
-  for (const FlightSample& s : run.samples) {
-    const double beat = s.time_s / period_s;
-    body.x.push_back(beat);
-    body.y.push_back(s.body_pitch_rad * kDegPerRad);
-    stroke.x.push_back(beat);
-    stroke.y.push_back(s.stroke_plane_rad * kDegPerRad);
-    relative.x.push_back(beat);
-    relative.y.push_back((s.stroke_plane_rad - s.body_pitch_rad) * kDegPerRad);
-  }
-  plot.series = {body, stroke, relative};
-  return plot;
-}
 
 // Fig. 12: the control torque T_C against the aerodynamic moment's departure from trim, M_a − M*.
 LinePlot TorqueFigure(const FlightRun& run, const ReducedModel& model, const std::string& title) {
@@ -64,11 +43,6 @@ LinePlot TorqueFigure(const FlightRun& run, const ReducedModel& model, const std
   }
   plot.series = {control, aero};
   return plot;
-}
-
-std::string Escaped(std::string text) {  // MathGL reads '_' as a subscript
-  for (std::size_t at = text.find('_'); at != std::string::npos; at = text.find('_', at + 2)) text.insert(at, "\\");
-  return text;
 }
 
 double Rms(const std::vector<FlightSample>& samples, auto value) {
@@ -167,8 +141,8 @@ int RunSimulate(const SimulateArgs& args) {
   }
   outputs.Open((dir / "summary.json").string()) << summary.dump(2) << '\n';
   const std::string name =
-      Escaped(scenario.name.empty() ? std::filesystem::path(args.scenario_path).stem().string() : scenario.name);
-  WriteLinePlot(PitchFigure(run, model.period_s, name + ": pitch"), outputs.Reserve((dir / "pitch.png").string()));
+      MathGlEscaped(scenario.name.empty() ? std::filesystem::path(args.scenario_path).stem().string() : scenario.name);
+  WriteLinePlot(PitchFigure(run.samples, model.period_s, name + ": pitch"), outputs.Reserve((dir / "pitch.png").string()));
   WriteLinePlot(TorqueFigure(run, model, name + ": torques"), outputs.Reserve((dir / "torques.png").string()));
   outputs.Commit();
 

@@ -185,6 +185,11 @@ TEST(CfdCliTest, AFreeMothWritesAForceRowPerStepAndItsCycleMeans) {
   const auto effective = nlohmann::json::parse(testing::ReadText(dir.File("out/case.json")));
   EXPECT_EQ(effective["moth"]["motion"], "free");
   EXPECT_TRUE(std::filesystem::exists(dir.File("out/fields_000080.vtk")));
+  // Its pitch drawn as the reduced model's (a PNG, from its signature).
+  const std::string png = testing::ReadText(dir.File("out/pitch.png"));
+  ASSERT_GT(png.size(), 8u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  EXPECT_NE(run.output.find("summary.json, pitch.png"), std::string::npos) << run.output;
 }
 
 // The same moth free in 6DoF ("dof": 6): forces.csv keeps the 3DoF columns in their places (so
