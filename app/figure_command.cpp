@@ -2,6 +2,8 @@
 //   comparison, parameters, side-by-side: the figures of a replay (app/replay_figures.h) from a
 //     replay folder, one at a time (the comparison with the CFD's series where the replay ran
 //     --cfd; the maps are `hoverlab sweep` of DIR/maps/scenario.json);
+//   pitch: body and stroke-plane pitch of several runs on one axis (hoverlab cfd's free moths and
+//     hoverlab simulate's runs, say a vortex-ring encounter against the same moth undisturbed);
 //   wingbeat: one wingbeat of the quasi-steady moth
 // like the study's Fig. 6a: the wingtip path seen from the moth's right side (lab x forward, z
 // up, hinge at the origin, hover posture), the instantaneous aerodynamic force of the wing pair
@@ -11,7 +13,9 @@
 #include <filesystem>
 
 #include "app/commands.h"
+#include "app/flight_figures.h"
 #include "app/replay_figures.h"
+#include "core/constants.h"
 #include "core/atomic_output.h"
 #include "core/input_error.h"
 #include "sim/render/grey_image.h"
@@ -69,6 +73,67 @@ int RunWingbeat(const WingbeatArgs& args) {
   return 0;
 }
 
+struct PitchArgs {
+  std::vector<std::string> run_dirs;
+  std::string out_path;
+};
+
+// A run's pitch samples and wingbeat period: forces.csv and case.json of a CFD moth run, or
+// timeseries.csv and summary.json of a simulation; the period is that of the moth model they name.
+struct RunPitch {
+  std::vector<FlightSample> samples;
+  double period_s = 0;
+};
+
+RunPitch ReadRunPitch(const std::filesystem::path& dir) {
+  RunPitch run;
+  std::string model;
+  if (std::filesystem::exists(dir / "forces.csv")) {
+    run.samples = ReadCfdSamples((dir / "forces.csv").string());
+    const nlohmann::json c = ReadJsonFile((dir / "case.json").string());
+    if (!c.contains("moth")) throw InputError::In((dir / "case.json").string(), "a CFD case without a moth has no pitch");
+    model = c["moth"].value("model", "");
+  } else if (std::filesystem::exists(dir / "timeseries.csv")) {
+    run.samples = ReadSimulatedSamples((dir / "timeseries.csv").string());
+    model = ReadJsonFile((dir / "summary.json").string())["scenario"].value("model", "");
+  } else {
+    throw InputError(dir.string() + ": expected the folder of a run, with forces.csv (hoverlab cfd) or "
+                     "timeseries.csv (hoverlab simulate)");
+  }
+  run.period_s = LoadMothModel(model).period_s;
+  return run;
+}
+
+// Body (solid) and stroke plane (dashed) of each run in its own colour, against t/T.
+int RunPitchFigure(const PitchArgs& args) {
+  static const char* const kColours[] = {"b", "r", "G", "m", "c", "k", "q", "n"};
+  LinePlot plot;
+  plot.title = "pitch: body (solid), stroke plane (dashed)";
+  plot.x_label = "t/T";
+  plot.y_label = "pitch (deg)";
+  for (std::size_t i = 0; i < args.run_dirs.size(); ++i) {
+    const std::filesystem::path dir(args.run_dirs[i]);
+    const RunPitch run = ReadRunPitch(dir);
+    const std::string colour = kColours[i % std::size(kColours)];
+    const std::string name = MathGlEscaped(dir.filename().empty() ? dir.parent_path().filename().string()
+                                                                   : dir.filename().string());
+    PlotSeries body{name + " \\theta_b", {}, {}, colour + "-2"}, stroke{name + " \\theta_w", {}, {}, colour + "|2"};
+    for (const FlightSample& s : run.samples) {
+      body.x.push_back(s.time_s / run.period_s);
+      body.y.push_back(s.body_pitch_rad * kDegPerRad);
+      stroke.x.push_back(s.time_s / run.period_s);
+      stroke.y.push_back(s.stroke_plane_rad * kDegPerRad);
+    }
+    plot.series.push_back(body);
+    plot.series.push_back(stroke);
+  }
+  AtomicOutputGroup outputs;
+  WriteLinePlot(plot, outputs.Reserve(args.out_path));
+  outputs.Commit();
+  std::printf("wrote %s (%zu runs)\n", args.out_path.c_str(), args.run_dirs.size());
+  return 0;
+}
+
 }  // namespace
 
 struct ReplayFigureArgs {
@@ -117,6 +182,12 @@ Runner AddFigureCommand(CLI::App& app) {
   wingbeat->add_option("--out", args->out_path, "figure (.png or .svg)")->required();
   wingbeat->add_option("--arrows", args->arrows, "force arrows per wingbeat")->capture_default_str()->check(CLI::Range(1, 200));
 
+  auto pitch_args = std::make_shared<PitchArgs>();
+  CLI::App* pitch = app.add_subcommand(
+      "pitch", "body and stroke-plane pitch of several runs on one axis (hoverlab cfd free moths, hoverlab simulate)");
+  pitch->add_option("--run", pitch_args->run_dirs, "a run's output folder (repeat for each run)")->required();
+  pitch->add_option("--out", pitch_args->out_path, "figure (.png or .svg)")->required();
+
   auto replay = std::make_shared<ReplayFigureArgs>();
   CLI::App* comparison = app.add_subcommand(
       "comparison", "a replay's measured against simulated pitch, with its CFD where it ran one (Figs. 4e, 10, 15)");
@@ -135,6 +206,7 @@ Runner AddFigureCommand(CLI::App& app) {
     if (comparison->parsed()) return RunComparison(*replay);
     if (parameters->parsed()) return RunParameters(*replay);
     if (side->parsed()) return RunSideBySide(*replay);
+    if (pitch->parsed()) return RunPitchFigure(*pitch_args);
     return RunWingbeat(*args);
   };
 }

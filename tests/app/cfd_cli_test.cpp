@@ -192,6 +192,29 @@ TEST(CfdCliTest, AFreeMothWritesAForceRowPerStepAndItsCycleMeans) {
   EXPECT_NE(run.output.find("summary.json, pitch.png"), std::string::npos) << run.output;
 }
 
+// `hoverlab figure pitch` draws runs of both models on one axis, each with its own moth's period;
+// a folder that holds neither run is refused with status 2, naming it, and nothing is written.
+TEST(CfdCliTest, ThePitchFigureDrawsACfdRunBesideASimulation) {
+  TempDir dir;
+  const auto cfd = testing::RunHoverlab("cfd --case " + dir.Write("moth.json", TinyMothCase()) + " --out " + dir.File("cfd"));
+  ASSERT_EQ(cfd.status, 0) << cfd.output;
+  const auto sim = testing::RunHoverlab("simulate --scenario " HOVERLAB_DATA_DIR "/scenarios/case1.json --out " +
+                                        dir.File("sim"));
+  ASSERT_EQ(sim.status, 0) << sim.output;
+  const auto figure = testing::RunHoverlab("figure pitch --run " + dir.File("cfd") + " --run " + dir.File("sim") +
+                                           " --out " + dir.File("both.png"));
+  ASSERT_EQ(figure.status, 0) << figure.output;
+  EXPECT_NE(figure.output.find("(2 runs)"), std::string::npos) << figure.output;
+  EXPECT_GT(std::filesystem::file_size(dir.File("both.png")), 10000u);  // drawn, not empty
+  std::filesystem::create_directories(dir.File("empty"));
+  const auto refused = testing::RunHoverlab("figure pitch --run " + dir.File("cfd") + " --run " + dir.File("empty") +
+                                            " --out " + dir.File("none.png"));
+  EXPECT_EQ(refused.status, 2) << refused.output;
+  EXPECT_NE(refused.output.find(dir.File("empty") + ": expected the folder of a run"), std::string::npos)
+      << refused.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.File("none.png")));
+}
+
 // The same moth free in 6DoF ("dof": 6): forces.csv keeps the 3DoF columns in their places (so
 // the replay's readers and the tests above still apply) and adds the lateral states after them;
 // the summary and the effective case say dof 6.
