@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/cfl_watch.h"
+#include "app/fine_band_watch.h"
 #include "app/flight_figures.h"
 #include "core/atomic_output.h"
 #include "core/csv_writer.h"
@@ -152,6 +153,7 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
   cfd::BodyAttitude attitude;
   int unconverged = 0;
   CflWatch cfl;
+  FineBandWatch fine_band(grid);
   const auto start = std::chrono::steady_clock::now();
   while (flow.solver().state().step < steps) {
     const cfd::MothStepRecord r = flow.Step();
@@ -164,6 +166,9 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
       break;
     }
     cfl.Add(step, r.flow.cfl);
+    const bool was_in_band = !fine_band.left();
+    fine_band.Add(step, flow.bodies().surfaces_in_lab());
+    if (was_in_band && fine_band.left()) std::printf("step %ld: %s\n", step, fine_band.Explain().c_str());
     if (!r.flow.poisson_converged) ++unconverged;
     fz.push_back(r.force_N.z());
     const Eigen::Vector3d wings = r.parts[cfd::kMothLeftWing].force_N + r.parts[cfd::kMothRightWing].force_N;
@@ -282,6 +287,10 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
             << ",\n  \"largest_abs_body_roll_deg\": " << FormatNumber(largest_roll * kDegPerRad)
             << ",\n  \"largest_abs_body_yaw_deg\": " << FormatNumber(largest_yaw * kDegPerRad);
   summary << ",\n  \"largest_abs_Fy_over_weight\": " << FormatNumber(largest_side_force / flow.weight_N());
+  // Where the moth's surfaces went past the grid's finest cells (fine_band_watch.h).
+  summary << ",\n  \"left_fine_band_at_step\": "
+          << (fine_band.left() ? std::to_string(fine_band.first_step()) : std::string("null"))
+          << ",\n  \"largest_excursion_from_fine_band_m\": " << FormatNumber(fine_band.largest_excursion_m());
   const double per_step = fz.empty() ? 0.0 : seconds / static_cast<double>(fz.size());
   summary << ",\n  \"seconds_per_step\": " << FormatNumber(per_step)
           << ",\n  \"seconds_per_wingbeat\": " << FormatNumber(per_step * steps_per_wingbeat)

@@ -116,6 +116,14 @@ void Axis::Finish() {
 
 double Axis::min_width() const { return *std::min_element(width_.begin() + 1, width_.end() - 1); }
 
+std::pair<double, double> Axis::FineSpan() const {
+  const double fine = 1.01 * min_width();
+  int first = 0, last = n_ - 1;
+  while (width(first) > fine) ++first;
+  while (width(last) > fine) --last;
+  return {face(first), face(last + 1)};
+}
+
 double Axis::max_growth_ratio() const {
   double r = 1;
   for (int i = 1; i < n_; ++i) r = std::max({r, width(i) / width(i - 1), width(i - 1) / width(i)});

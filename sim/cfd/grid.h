@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hoverlab::cfd {
@@ -51,6 +52,9 @@ class Axis {
   double face_weight(int i) const { return face_weight_[i]; }
   double min_width() const;
   double max_growth_ratio() const;  // largest ratio of neighbouring widths
+  // The faces around the cells within 1 % of the finest width, from the first such cell to the
+  // last: the uniform band of a focused axis, the whole of a uniform one.
+  std::pair<double, double> FineSpan() const;
   const std::vector<double>& faces() const { return face_; }
 
  private:

@@ -181,6 +181,9 @@ TEST(CfdCliTest, AFreeMothWritesAForceRowPerStepAndItsCycleMeans) {
     EXPECT_NEAR(summary[key][0].get<double>(), mean, 1e-9 * std::max(1e-3, std::abs(mean))) << key;
   }
   EXPECT_EQ(summary["peak_stroke_plane_deviation_deg"], 0.0);
+  // On a uniform grid every cell is a fine one.
+  EXPECT_TRUE(summary["left_fine_band_at_step"].is_null()) << summary.dump(2);
+  EXPECT_EQ(summary["largest_excursion_from_fine_band_m"], 0.0);
   // The effective case keeps the moth section.
   const auto effective = nlohmann::json::parse(testing::ReadText(dir.File("out/case.json")));
   EXPECT_EQ(effective["moth"]["motion"], "free");
@@ -190,6 +193,32 @@ TEST(CfdCliTest, AFreeMothWritesAForceRowPerStepAndItsCycleMeans) {
   ASSERT_GT(png.size(), 8u);
   EXPECT_EQ(png.substr(1, 3), "PNG");
   EXPECT_NE(run.output.find("summary.json, pitch.png"), std::string::npos) << run.output;
+}
+
+// A moth whose surfaces reach past the grid's finest cells is told so once, with the axis, and the
+// summary keeps the step and how far: here x is refined only over [−20, 40] mm, which the wings
+// (48 mm from the hinge) and the abdomen (32 mm behind it) overreach from the first step.
+TEST(CfdCliTest, AMothBeyondTheFineBandIsToldSo) {
+  TempDir dir;
+  std::string text = TinyMothCase();
+  const std::string uniform_x = R"("x": {"min_m": -0.08, "max_m": 0.08, "cells": 24})";
+  const std::size_t at = text.find(uniform_x);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, uniform_x.size(),
+               R"("x": {"min_m": -0.08, "max_m": 0.08, "cells": 24, "stretching": {"type": "focused",)"
+               R"( "fine_min_m": -0.02, "fine_max_m": 0.04, "fine_cells": 12}})");
+  const std::string steps = R"("steps": 80)";
+  text.replace(text.find(steps), steps.size(), R"("steps": 4)");
+  const auto run = testing::RunHoverlab("cfd --case " + dir.Write("moth.json", text) + " --out " + dir.File("out"));
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_NE(run.output.find("step 1: the moth left the fine band along x at step 1 (band -20.0 .. 40.0 mm)"),
+            std::string::npos)
+      << run.output;
+  const auto summary = nlohmann::json::parse(testing::ReadText(dir.File("out/summary.json")));
+  EXPECT_EQ(summary["left_fine_band_at_step"], 1);
+  // The wingtips swing to ≈ 45 mm ahead of and behind the hinge: 25 mm past the band's rear edge.
+  EXPECT_GT(summary["largest_excursion_from_fine_band_m"].get<double>(), 0.015);
+  EXPECT_LT(summary["largest_excursion_from_fine_band_m"].get<double>(), 0.035);
 }
 
 // `hoverlab figure pitch` draws runs of both models on one axis, each with its own moth's period;

@@ -37,6 +37,11 @@ TEST(GridTest, FocusedStretchingKeepsTheBandUniformAndFillsTheBox) {
   EXPECT_GT(r, 1.01);
   EXPECT_LT(r, 1.3);
   for (int i = first; i < 95; ++i) EXPECT_NEAR(a.width(i + 1) / a.width(i), r, 1e-9) << i;
+  // Its fine span is the band; a uniform axis is fine everywhere.
+  EXPECT_NEAR(a.FineSpan().first, -0.75, 1e-12);
+  EXPECT_NEAR(a.FineSpan().second, 0.75, 1e-12);
+  const Axis u(AxisSpec{0, 2, 8, false, {}}, "x");
+  EXPECT_EQ(u.FineSpan(), std::make_pair(0.0, 2.0));
 }
 
 TEST(GridTest, TanhStretchingIsSymmetricAndPeriodicGhostsWrap) {
