@@ -115,6 +115,10 @@ MassProperties ComputeMassProperties(const MothModel& model) {
   });
   mp.wing_pair_pitch_inertia_kg_m2 = inertia;
   mp.wing_pair_inertia_in_stroke_plane_kg_m2 = tensor;
+  if (w.pair_pitch_inertia_kg_m2 > 0) {  // the model's I_w: the tensor keeps its shape, scaled to it
+    mp.wing_pair_inertia_in_stroke_plane_kg_m2 *= w.pair_pitch_inertia_kg_m2 / inertia;
+    mp.wing_pair_pitch_inertia_kg_m2 = w.pair_pitch_inertia_kg_m2;
+  }
 
   // The whole moth at the hover posture about its centre of mass.
   auto rotate = [](double theta, const Eigen::Vector2d& v) {

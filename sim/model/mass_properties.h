@@ -6,7 +6,9 @@
 // - wing pair W, averaged over the wingbeat: mass m_w, cycle-mean centre of mass d_w from the
 //   hinge in the stroke-plane frame (x_s, z_s), pitch inertia I_w about d_w, averaged over the
 //   cycle. Each wing is a thin plate of uniform areal density σ = m_wing / (L c̄) over the
-//   planform, flapping by the model's kinematics; the integrals are taken numerically.
+//   planform, flapping by the model's kinematics; the integrals are taken numerically. A model
+//   that gives I_w (wing.pair_pitch_inertia_kg_m2) has that instead, and the pair's tensor below
+//   scaled to it.
 //
 // For the 6DoF moth (sim/flight/six_dof_dynamics.h) the same integrals give the full inertia
 // tensors, I = ∫ (|r|² 1 − r rᵀ) dm about each centre of mass: the body's in the body frame, the

@@ -81,6 +81,8 @@ void MothModel::Check() const {
   auto fail = [&](const std::string& key, const std::string& what) { throw InputError::In(path, key + ": " + what); };
   if (!(total_mass_kg > 0)) fail("total_mass_kg", "expected a positive mass");
   if (!(wing.mass_kg > 0)) fail("wing.mass_kg", "expected a positive mass");
+  if (!(wing.pair_pitch_inertia_kg_m2 >= 0))
+    fail("wing.pair_pitch_inertia_kg_m2", "expected a positive inertia (or none: the wings' own)");
   if (!(body_mass_kg() > 0)) fail("wing.mass_kg", "two wings weigh more than the whole moth");
   if (!(period_s > 0)) fail("period_s", "expected a positive period");
   if (!(wing.length_m > 0)) fail("wing.length_m", "expected a positive length");
@@ -155,6 +157,8 @@ MothModel LoadMothModel(const std::string& path) {
   model.wing.root_offset_m = wing.Number("root_offset_m");
   model.wing.feathering_axis_chords = wing.Number("feathering_axis_chords");
   model.wing.thickness_m = wing.PositiveNumber("thickness_m");
+  if (wing.Has("pair_pitch_inertia_kg_m2"))
+    model.wing.pair_pitch_inertia_kg_m2 = wing.PositiveNumber("pair_pitch_inertia_kg_m2");
   const JsonObject planform = wing.Object("planform");
   model.wing.planform.r_over_R = planform.Numbers("r_over_R");
   model.wing.planform.chord_over_mean = planform.Numbers("chord_over_mean");
@@ -194,6 +198,7 @@ std::string MothModelToJson(const MothModel& m) {
                   {"feathering_axis_chords", m.wing.feathering_axis_chords},
                   {"thickness_m", m.wing.thickness_m},
                   {"planform", {{"r_over_R", m.wing.planform.r_over_R}, {"chord_over_mean", m.wing.planform.chord_over_mean}}}};
+  if (m.wing.pair_pitch_inertia_kg_m2 > 0) root["wing"]["pair_pitch_inertia_kg_m2"] = m.wing.pair_pitch_inertia_kg_m2;
   root["kinematics"] = {{"positional", SeriesToJson(m.kinematics.positional)},
                         {"elevation", SeriesToJson(m.kinematics.elevation)},
                         {"feathering", SeriesToJson(m.kinematics.feathering)}};

@@ -47,6 +47,10 @@ struct WingDescription {
   double feathering_axis_chords = 0.25;  // x̂₀: span axis behind the leading edge, in chords
   double thickness_m = 0;                // mesh only (a thin plate)
   WingPlanform planform;
+  // The wing pair's pitch inertia about its centre of mass as the hinge feels it (I_w of MODEL.md,
+  // one of its two least-known parameters), when the file gives it ("pair_pitch_inertia_kg_m2");
+  // 0: the thin plates' own, from mass and planform (mass_properties.h).
+  double pair_pitch_inertia_kg_m2 = 0;
 };
 
 struct WingKinematics {

@@ -97,5 +97,34 @@ TEST(MassPropertiesTest, InertiaTensorsContainThePitchInertias) {
   EXPECT_LT(mp.body_inertia_in_body_kg_m2(0, 0), 0.5 * mp.body_inertia_in_body_kg_m2(1, 1));
 }
 
+TEST(MassPropertiesTest, AModelsOwnWingPitchInertiaReplacesThePlatesAndScalesTheirTensor) {
+  MothModel model = LoadMothModel(std::string(HOVERLAB_DATA_DIR) + "/moth/manduca_trimmed.json");
+  const MassProperties own = ComputeMassProperties(model);
+  model.wing.pair_pitch_inertia_kg_m2 = 16 * own.wing_pair_pitch_inertia_kg_m2;
+  const MassProperties given = ComputeMassProperties(model);
+  EXPECT_EQ(given.wing_pair_pitch_inertia_kg_m2, model.wing.pair_pitch_inertia_kg_m2);
+  EXPECT_NEAR((given.wing_pair_inertia_in_stroke_plane_kg_m2 - 16 * own.wing_pair_inertia_in_stroke_plane_kg_m2).norm(),
+              0, 1e-15 * given.wing_pair_inertia_in_stroke_plane_kg_m2.norm());
+  // Masses and centres are the plates' still; the whole moth's inertia takes the new I_w.
+  EXPECT_EQ(given.wing_pair_mass_kg, own.wing_pair_mass_kg);
+  EXPECT_EQ(given.wing_pair_com_in_stroke_plane_m, own.wing_pair_com_in_stroke_plane_m);
+  EXPECT_NEAR(given.total_pitch_inertia_kg_m2 - own.total_pitch_inertia_kg_m2, 15 * own.wing_pair_pitch_inertia_kg_m2,
+              1e-12 * given.total_pitch_inertia_kg_m2);
+}
+
+TEST(MassPropertiesTest, TheShippedHeavyHingeMothIsTheCfdMothWithSixteenTimesItsWingPitchInertia) {
+  // data/moth/manduca_cfd64_heavy_hinge.json, the experiment of data/cases/PROVENANCE.md.
+  const std::string dir = std::string(HOVERLAB_DATA_DIR) + "/moth/";
+  const MothModel cfd64 = LoadMothModel(dir + "manduca_cfd64.json");
+  MothModel heavy = LoadMothModel(dir + "manduca_cfd64_heavy_hinge.json");
+  EXPECT_NEAR(ComputeMassProperties(heavy).wing_pair_pitch_inertia_kg_m2,
+              16 * ComputeMassProperties(cfd64).wing_pair_pitch_inertia_kg_m2,
+              1e-12 * heavy.wing.pair_pitch_inertia_kg_m2);
+  heavy.wing.pair_pitch_inertia_kg_m2 = 0;  // nothing else differs but the name
+  heavy.name = cfd64.name;
+  heavy.path = cfd64.path;
+  EXPECT_EQ(MothModelToJson(heavy), MothModelToJson(cfd64));
+}
+
 }  // namespace
 }  // namespace hoverlab

@@ -33,6 +33,12 @@ TEST(MothModelTest, JsonRoundTrip) {
   EXPECT_NEAR(back.kinematics.feathering.mean, m.kinematics.feathering.mean, 1e-15);
   EXPECT_EQ(back.wing.planform.chord_over_mean, m.wing.planform.chord_over_mean);
   EXPECT_EQ(back.body_segments.size(), 3u);
+  // The wings' own pitch inertia unless the file gives one; given, it round-trips.
+  EXPECT_EQ(back.wing.pair_pitch_inertia_kg_m2, 0.0);
+  EXPECT_EQ(MothModelToJson(m).find("pair_pitch_inertia_kg_m2"), std::string::npos);
+  MothModel heavy = m;
+  heavy.wing.pair_pitch_inertia_kg_m2 = 1.7e-7;
+  EXPECT_EQ(LoadMothModel(dir.Write("h.json", MothModelToJson(heavy))).wing.pair_pitch_inertia_kg_m2, 1.7e-7);
 }
 
 std::string ErrorWith(const std::function<void(nlohmann::json&)>& edit) {
@@ -53,6 +59,9 @@ TEST(MothModelTest, BadFilesNameTheKey) {
   EXPECT_NE(ErrorWith([](auto& j) { j["total_mass_kg"] = -1; }).find("total_mass_kg: expected a positive"),
             std::string::npos);
   EXPECT_NE(ErrorWith([](auto& j) { j["wing"]["mass_kg"] = -3e-5; }).find("wing.mass_kg"), std::string::npos);
+  EXPECT_NE(ErrorWith([](auto& j) { j["wing"]["pair_pitch_inertia_kg_m2"] = 0; })
+                .find("wing.pair_pitch_inertia_kg_m2: expected a positive number"),
+            std::string::npos);
   EXPECT_NE(ErrorWith([](auto& j) { j["kinematics"]["feathering"].erase("sin_deg"); })
                 .find("kinematics.feathering.sin_deg: required key is missing"),
             std::string::npos);
