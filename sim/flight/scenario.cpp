@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "core/csv_writer.h"
 #include "core/input_error.h"
 #include "core/json_reader.h"
 #include "sim/model/mass_properties.h"
@@ -76,8 +77,8 @@ PerturbationSpec ReadPerturbation(const JsonObject& p) {
   if (p.Has("release_velocity_m_s")) {
     spec.release_velocity_m_s = p.Vector2("release_velocity_m_s");
     if (!(spec.release_velocity_m_s.array().abs() <= kMaxReleaseSpeed_m_s).all())
-      p.Fail("release_velocity_m_s", "expected the hinge's velocity at release in m/s, each component within ±2 "
-                                     "(a hovering moth's)");
+      p.Fail("release_velocity_m_s", "expected the hinge's velocity at release in m/s, each component within ±" +
+                                         FormatNumber(kMaxReleaseSpeed_m_s) + " (a hovering moth's)");
   }
   if (p.Has("pulse")) {
     const JsonObject pulse = p.Object("pulse");
