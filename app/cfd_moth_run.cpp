@@ -147,7 +147,7 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
     cfd::WriteCheckpoint(checkpoint, grid, dt, flow.solver().state(), flow.MotionRecord());
   };
   std::string outcome = "completed";
-  std::vector<double> fz, stroke_plane_deg, body_pitch_deg, hinge_z_m;  // per step, as fz
+  std::vector<double> fz, side_force, stroke_plane_deg, body_pitch_deg, hinge_z_m;  // per step, as fz
   std::vector<FlightSample> pitch;                                      // per step, for pitch.png
   double largest_roll = 0, largest_yaw = 0, largest_side_force = 0;
   cfd::BodyAttitude attitude;
@@ -217,6 +217,7 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
     }
     // Every moth's: a mirror-symmetric one (3DoF, fixed, prescribed) shows the solver's asymmetry.
     largest_side_force = std::max(largest_side_force, std::abs(r.force_N.y()));
+    side_force.push_back(std::abs(r.force_N.y()));
     WriteCsvRow(csv, row);
     if (step % c.output.progress_every == 0 || step == steps) {
       std::printf("step %ld t/T %.3f CFL %.3f Poisson %d%s Fz/W %.3f theta_b %.2f deg beta %.2f deg", step,
@@ -262,17 +263,28 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
       summary << ",\n  \"mean_Fz_over_weight_after_first_wingbeat\": "
               << FormatNumber(mean_over(after_first, end_beat) / flow.weight_N());
   }
+  auto list = [](const std::vector<double>& m) {
+    std::string text = "[";
+    for (std::size_t i = 0; i < m.size(); ++i) text += (i > 0 ? ", " : "") + FormatNumber(m[i]);
+    return text + "]";
+  };
+  if (beats >= 1) {
+    // The largest |F_y| of each whole wingbeat: how a mirror-symmetric moth's side force, which
+    // only round-off starts, grows from wingbeat to wingbeat.
+    std::vector<double> largest;
+    for (long b = first_beat; b < end_beat; ++b) {
+      double m = 0;
+      for (long n = b * per_beat; n < (b + 1) * per_beat; ++n) m = std::max(m, side_force[n - first_step]);
+      largest.push_back(m / flow.weight_N());
+    }
+    summary << ",\n  \"wingbeat_largest_abs_Fy_over_weight\": " << list(largest);
+  }
   if (c.moth->motion == cfd::MothCfdSetup::Motion::kFree && beats >= 1) {
     // The free moth's wingbeat means (MODEL.md's stability measure is over the stroke plane's).
     auto means = [&](const std::vector<double>& v) {
       std::vector<double> m;
       for (long b = first_beat; b < end_beat; ++b) m.push_back(mean_over(b, b + 1, v));
       return m;
-    };
-    auto list = [](const std::vector<double>& m) {
-      std::string text = "[";
-      for (std::size_t i = 0; i < m.size(); ++i) text += (i > 0 ? ", " : "") + FormatNumber(m[i]);
-      return text + "]";
     };
     const std::vector<double> beta = means(stroke_plane_deg);
     summary << ",\n  \"first_wingbeat\": " << first_beat << ",\n  \"wingbeat_mean_stroke_plane_deg\": " << list(beta)

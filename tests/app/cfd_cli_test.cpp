@@ -181,6 +181,9 @@ TEST(CfdCliTest, AFreeMothWritesAForceRowPerStepAndItsCycleMeans) {
     EXPECT_NEAR(summary[key][0].get<double>(), mean, 1e-9 * std::max(1e-3, std::abs(mean))) << key;
   }
   EXPECT_EQ(summary["peak_stroke_plane_deviation_deg"], 0.0);
+  // One wingbeat: its largest side force is the run's.
+  ASSERT_EQ(summary["wingbeat_largest_abs_Fy_over_weight"].size(), 1u) << summary.dump(2);
+  EXPECT_EQ(summary["wingbeat_largest_abs_Fy_over_weight"][0], summary["largest_abs_Fy_over_weight"]);
   // On a uniform grid every cell is a fine one.
   EXPECT_TRUE(summary["left_fine_band_at_step"].is_null()) << summary.dump(2);
   EXPECT_EQ(summary["largest_excursion_from_fine_band_m"], 0.0);
