@@ -3,8 +3,8 @@
 // step after a warm-up and multiplied by the steps of one wingbeat. Arg 64: the case as shipped
 // (64³, its own steps per wingbeat). Arg 128: every axis (and its fine band) at twice the cells,
 // at the study's 700 steps per wingbeat. The warm-up (kWarmUpSteps) takes the flow past its
-// first steps from rest, whose Poisson solves are not those of the run (128³: 9 iterations per
-// step over the first 16 steps, 6–7 from step 17 to 40); counters give the split per step and
+// first steps from rest, whose Poisson solves are not those of the run (128³ at the case's former
+// tolerance 1e-7: 9 iterations per step over the first 16 steps, 6–7 from step 17 to 40); counters give the split per step and
 // the Poisson iterations (flexible-CG iterations, one V-cycle each) per step.
 #include <benchmark/benchmark.h>
 
