@@ -316,10 +316,22 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
   if (draw_pitch)
     WriteLinePlot(PitchFigure(pitch, period, MathGlEscaped(c.name) + ": pitch (CFD)"),
                   outputs.Reserve((dir / "pitch.png").string()));
+  // A fixed body's vertical force against the weight and the quasi-steady wings (the hover check).
+  const bool draw_lift = c.moth->motion == cfd::MothCfdSetup::Motion::kFixed && !fz.empty();
+  if (draw_lift) {
+    HoverLiftRun run{"CFD", {}, {}};
+    for (std::size_t i = 0; i < fz.size(); ++i) {
+      run.time_s.push_back(pitch[i].time_s);
+      run.fz_over_weight.push_back(fz[i] / flow.weight_N());
+    }
+    WriteLinePlot(HoverLiftFigure({run}, model, "vertical force, body held fixed (CFD)"),
+                  outputs.Reserve((dir / "lift.png").string()));
+  }
   outputs.Commit();
   std::printf("%s at step %ld (t/T %.3f), %.3g s per wingbeat; wrote %s/forces.csv, summary.json%s\n",
               outcome.c_str(), flow.solver().state().step, flow.solver().time_s() / period,
-              per_step * steps_per_wingbeat, out_dir.c_str(), draw_pitch ? ", pitch.png" : "");
+              per_step * steps_per_wingbeat, out_dir.c_str(),
+              draw_pitch ? ", pitch.png" : draw_lift ? ", lift.png" : "");
   return outcome == "completed" ? 0 : kCfdDivergedStatus;
 }
 

@@ -4,10 +4,13 @@
 //     --cfd; the maps are `hoverlab sweep` of DIR/maps/scenario.json);
 //   pitch: body and stroke-plane pitch of several runs on one axis (hoverlab cfd's free moths and
 //     hoverlab simulate's runs, say a vortex-ring encounter against the same moth undisturbed);
+//   lift: the vertical force of several fixed-body CFD hovers on one axis (say 64³ against 128³),
+//     with their wingbeat means, the weight and the quasi-steady wings;
 //   wingbeat: one wingbeat of the quasi-steady moth
 // like the study's Fig. 6a: the wingtip path seen from the moth's right side (lab x forward, z
 // up, hinge at the origin, hover posture), the instantaneous aerodynamic force of the wing pair
 // as arrows from the tip, and the path of the centre of pressure.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +20,7 @@
 #include "app/replay_figures.h"
 #include "core/constants.h"
 #include "core/atomic_output.h"
+#include "core/csv.h"
 #include "core/input_error.h"
 #include "sim/render/grey_image.h"
 #include "sim/flight/quasi_steady.h"
@@ -134,6 +138,69 @@ int RunPitchFigure(const PitchArgs& args) {
   return 0;
 }
 
+// A fixed-body CFD hover's F_z/W per step from its folder (forces.csv, case.json, summary.json),
+// and the moth model its case names.
+struct RunLift {
+  HoverLiftRun lift;
+  std::string model_path;
+};
+
+RunLift ReadRunLift(const std::filesystem::path& dir) {
+  const std::string forces = (dir / "forces.csv").string(), case_path = (dir / "case.json").string();
+  if (!std::filesystem::exists(forces))
+    throw InputError(dir.string() + ": expected the folder of a hoverlab cfd run, with forces.csv");
+  const nlohmann::json c = ReadJsonFile(case_path);
+  if (!c.contains("moth") || c["moth"].value("motion", "") != "fixed")
+    throw InputError::In(case_path, "moth.motion: the lift figure is of a fixed-body hover; expected \"fixed\"");
+  const nlohmann::json summary = ReadJsonFile((dir / "summary.json").string());
+  const double weight = summary.value("weight_N", 0.0);
+  if (!(weight > 0)) throw InputError::In((dir / "summary.json").string(), "weight_N: expected a positive number");
+  const CsvTable table = ReadCsv(forces);
+  const auto t = std::find(table.header.begin(), table.header.end(), "t_s");
+  const auto fz = std::find(table.header.begin(), table.header.end(), "Fz_N");
+  if (t == table.header.end() || fz == table.header.end())
+    throw InputError::In(forces, "expected the columns t_s and Fz_N");
+  if (table.rows.empty()) throw InputError::In(forces, "no steps");
+  RunLift run;
+  const std::string name = dir.filename().empty() ? dir.parent_path().filename().string() : dir.filename().string();
+  run.lift.name = MathGlEscaped(name);
+  for (const auto& row : table.rows) {
+    run.lift.time_s.push_back(row[t - table.header.begin()]);
+    run.lift.fz_over_weight.push_back(row[fz - table.header.begin()] / weight);
+  }
+  run.model_path = c["moth"].value("model", "");
+  return run;
+}
+
+int RunLiftFigure(const PitchArgs& args) {
+  std::vector<HoverLiftRun> runs;
+  std::string model_path;
+  for (const std::string& dir : args.run_dirs) {
+    RunLift run = ReadRunLift(dir);
+    if (model_path.empty()) model_path = run.model_path;
+    runs.push_back(std::move(run.lift));
+  }
+  const MothModel model = LoadMothModel(model_path);
+  AtomicOutputGroup outputs;
+  WriteLinePlot(HoverLiftFigure(runs, model, "vertical force of fixed-body hovers"),
+                outputs.Reserve(args.out_path));
+  outputs.Commit();
+  std::printf("wrote %s (%zu runs; the quasi-steady wings of %s)\n", args.out_path.c_str(), runs.size(),
+              model_path.c_str());
+  // The numbers the figure shows: each run's wingbeat means, and the quasi-steady cycle mean.
+  for (const HoverLiftRun& run : runs) {
+    std::printf("%s: F_z/W wingbeat means", run.name.c_str());
+    for (const auto& [beat, mean] : WholeWingbeatMeans(run.time_s, run.fz_over_weight, model.period_s))
+      std::printf(" %ld: %.4f", beat + 1, mean);
+    std::printf("\n");
+  }
+  const int samples = 400;
+  double qs = 0;
+  for (int k = 0; k < samples; ++k) qs += QuasiSteadyLiftOverWeight(model, model.period_s * k / samples) / samples;
+  std::printf("quasi-steady wings: F_z/W cycle mean %.4f\n", qs);
+  return 0;
+}
+
 }  // namespace
 
 struct ReplayFigureArgs {
@@ -188,6 +255,12 @@ Runner AddFigureCommand(CLI::App& app) {
   pitch->add_option("--run", pitch_args->run_dirs, "a run's output folder (repeat for each run)")->required();
   pitch->add_option("--out", pitch_args->out_path, "figure (.png or .svg)")->required();
 
+  auto lift_args = std::make_shared<PitchArgs>();
+  CLI::App* lift = app.add_subcommand(
+      "lift", "vertical force of several fixed-body hovers (hoverlab cfd) on one axis, with the quasi-steady wings");
+  lift->add_option("--run", lift_args->run_dirs, "a run's output folder (repeat for each run)")->required();
+  lift->add_option("--out", lift_args->out_path, "figure (.png or .svg)")->required();
+
   auto replay = std::make_shared<ReplayFigureArgs>();
   CLI::App* comparison = app.add_subcommand(
       "comparison", "a replay's measured against simulated pitch, with its CFD where it ran one (Figs. 4e, 10, 15)");
@@ -207,6 +280,7 @@ Runner AddFigureCommand(CLI::App& app) {
     if (parameters->parsed()) return RunParameters(*replay);
     if (side->parsed()) return RunSideBySide(*replay);
     if (pitch->parsed()) return RunPitchFigure(*pitch_args);
+    if (lift->parsed()) return RunLiftFigure(*lift_args);
     return RunWingbeat(*args);
   };
 }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -295,6 +296,46 @@ std::string TinyMothCaseAs(const std::string& kind) {
     text.erase(from, to - from);
   }
   return text;
+}
+
+// A fixed-body hover writes lift.png; `hoverlab figure lift` draws several such runs on one axis and
+// prints what it draws: each run's wingbeat means (those of summary.json) and the quasi-steady
+// wings' cycle mean. A folder whose case is not a fixed-body hover is refused with status 2,
+// naming the key, and nothing is written.
+TEST(CfdCliTest, AFixedBodyHoverDrawsItsLiftBesideTheQuasiSteadyWings) {
+  TempDir dir;
+  const auto run =
+      testing::RunHoverlab("cfd --case " + dir.Write("fixed.json", TinyMothCaseAs("fixed")) + " --out " + dir.File("fixed"));
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_NE(run.output.find("lift.png"), std::string::npos) << run.output;
+  EXPECT_GT(std::filesystem::file_size(dir.File("fixed/lift.png")), 10000u);  // drawn, not empty
+  const auto figure = testing::RunHoverlab("figure lift --run " + dir.File("fixed") + " --run " + dir.File("fixed") +
+                                           " --out " + dir.File("two.png"));
+  ASSERT_EQ(figure.status, 0) << figure.output;
+  EXPECT_NE(figure.output.find("(2 runs"), std::string::npos) << figure.output;
+  EXPECT_GT(std::filesystem::file_size(dir.File("two.png")), 10000u);
+  // The tiny case is one wingbeat: its one mean is summary.json's (printed to 4 decimals).
+  const auto summary = nlohmann::json::parse(testing::ReadText(dir.File("fixed/summary.json")));
+  char expected[64];
+  std::snprintf(expected, sizeof expected, "fixed: F_z/W wingbeat means 1: %.4f\n",
+                summary["last_wingbeat_mean_Fz_over_weight"].get<double>());
+  EXPECT_NE(figure.output.find(expected), std::string::npos) << expected << " not in " << figure.output;
+  // manduca_trimmed.json is trimmed so that the quasi-steady cycle-mean vertical force is the weight
+  // (sim/flight/trim.h, to 1e-6 of it): the figure's lab-frame turn of the wing forces must give 1
+  // to the 4 printed decimals.
+  const std::size_t at = figure.output.find("cycle mean ");
+  ASSERT_NE(at, std::string::npos) << figure.output;
+  EXPECT_NEAR(std::stod(figure.output.substr(at + 11)), 1.0, 1e-4) << figure.output;
+  // Not a fixed body: the same folder with its case's motion changed.
+  std::filesystem::copy(dir.File("fixed"), dir.File("free"));
+  auto c = nlohmann::json::parse(testing::ReadText(dir.File("free/case.json")));
+  c["moth"]["motion"] = "free";
+  std::ofstream(dir.File("free/case.json")) << c.dump(2);
+  const auto refused = testing::RunHoverlab("figure lift --run " + dir.File("fixed") + " --run " + dir.File("free") +
+                                            " --out " + dir.File("none.png"));
+  EXPECT_EQ(refused.status, 2) << refused.output;
+  EXPECT_NE(refused.output.find("case.json: moth.motion"), std::string::npos) << refused.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.File("none.png")));
 }
 
 // A moving moth restarted from a checkpoint continues bit for bit: the final state and the forces
