@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <utility>
 
 #include "core/input_error.h"
 #include "sim/flight/trim.h"
@@ -115,24 +116,28 @@ TEST(CfdTrimTest, ARunIsTheFixedBodyHoverAndTheWeightIsItsLift) {
   EXPECT_DOUBLE_EQ(s.mass_scale, s.trimmed.total_mass_kg / QsTrimmedMoth().total_mass_kg);
 }
 
-// The shipped CFD-trimmed moth (data/moth/manduca_cfd64.json, PROVENANCE.md there) is what the
-// trim makes of manduca_trimmed.json: every mass by one factor, the two trim parameters moved,
-// everything else as it was.
-TEST(CfdTrimTest, TheShippedCfdMothIsTheTrimmedMothWithItsMassesScaledAndTwoParametersMoved) {
-  const MothModel cfd = LoadMothModel(std::string(HOVERLAB_DATA_DIR) + "/moth/manduca_cfd64.json");
-  const double scale = cfd.total_mass_kg / QsTrimmedMoth().total_mass_kg;
-  EXPECT_NEAR(scale, 0.5440, 5e-5);  // as its name says (4 digits)
-  EXPECT_NEAR(cfd.wing.mass_kg / QsTrimmedMoth().wing.mass_kg, scale, 1e-14);
-  MothModel back = WithMassesScaled(cfd, 1 / scale);
-  for (const std::string& name : CfdTrimOptions{}.parameters) back.Parameter(name) = QsTrimmedMoth().Parameter(name);
-  back.name = QsTrimmedMoth().name;
-  nlohmann::json a = nlohmann::json::parse(MothModelToJson(back)), b = nlohmann::json::parse(MothModelToJson(QsTrimmedMoth()));
-  EXPECT_NEAR(a["total_mass_kg"].get<double>(), b["total_mass_kg"].get<double>(), 1e-18);
-  EXPECT_NEAR(a["wing"]["mass_kg"].get<double>(), b["wing"]["mass_kg"].get<double>(), 1e-18);
-  a["total_mass_kg"] = b["total_mass_kg"];
-  a["wing"]["mass_kg"] = b["wing"]["mass_kg"];
-  EXPECT_EQ(a, b);
-  EXPECT_GT(std::abs(cfd.Parameter("feathering.mean") - QsTrimmedMoth().Parameter("feathering.mean")), 0.01);
+// The shipped CFD-trimmed moths (data/moth/manduca_cfd64.json, trimmed at 400 steps per wingbeat,
+// and manduca_cfd64_640.json, at the free cases' 640; PROVENANCE.md there) are what the trim makes
+// of manduca_trimmed.json: every mass by one factor, the two trim parameters moved, everything
+// else as it was.
+TEST(CfdTrimTest, TheShippedCfdMothsAreTheTrimmedMothWithItsMassesScaledAndTwoParametersMoved) {
+  for (const auto& [file, named_scale] : {std::pair{"manduca_cfd64.json", 0.5440}, std::pair{"manduca_cfd64_640.json", 0.5366}}) {
+    SCOPED_TRACE(file);
+    const MothModel cfd = LoadMothModel(std::string(HOVERLAB_DATA_DIR) + "/moth/" + file);
+    const double scale = cfd.total_mass_kg / QsTrimmedMoth().total_mass_kg;
+    EXPECT_NEAR(scale, named_scale, 5e-5);  // as its name says (4 digits)
+    EXPECT_NEAR(cfd.wing.mass_kg / QsTrimmedMoth().wing.mass_kg, scale, 1e-14);
+    MothModel back = WithMassesScaled(cfd, 1 / scale);
+    for (const std::string& name : CfdTrimOptions{}.parameters) back.Parameter(name) = QsTrimmedMoth().Parameter(name);
+    back.name = QsTrimmedMoth().name;
+    nlohmann::json a = nlohmann::json::parse(MothModelToJson(back)), b = nlohmann::json::parse(MothModelToJson(QsTrimmedMoth()));
+    EXPECT_NEAR(a["total_mass_kg"].get<double>(), b["total_mass_kg"].get<double>(), 1e-18);
+    EXPECT_NEAR(a["wing"]["mass_kg"].get<double>(), b["wing"]["mass_kg"].get<double>(), 1e-18);
+    a["total_mass_kg"] = b["total_mass_kg"];
+    a["wing"]["mass_kg"] = b["wing"]["mass_kg"];
+    EXPECT_EQ(a, b);
+    EXPECT_GT(std::abs(cfd.Parameter("feathering.mean") - QsTrimmedMoth().Parameter("feathering.mean")), 0.01);
+  }
 }
 
 }  // namespace

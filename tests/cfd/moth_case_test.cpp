@@ -24,7 +24,8 @@ const std::string kCases = std::string(HOVERLAB_DATA_DIR) + "/cases/";
 
 TEST(MothCaseTest, ShippedMothCasesLoadAndRoundTrip) {
   testing::TempDir dir;
-  for (const char* name : {"moth_hover_fixed", "moth_hover_fixed_96", "moth_hover_fixed_128", "moth_free_open_loop", "moth_free_idealised",
+  for (const char* name : {"moth_hover_fixed", "moth_hover_fixed_96", "moth_hover_fixed_128", "moth_hover_fixed_640",
+                           "moth_free_open_loop", "moth_free_idealised",
                            "moth_free_case1", "moth_free_case2", "moth_vortex_ring", "moth_vortex_ring_6dof",
                            "moth_vortex_ring_idealised", "moth_free_case1_heavy_hinge"}) {
     const CfdCase c = LoadCfdCase(kCases + name + ".json");
