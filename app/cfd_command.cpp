@@ -84,7 +84,7 @@ int RunCfd(const CfdArgs& args) {
                   step, last.time_s, last.cfl, cfl.Explain().c_str(), checkpoint.c_str());
       break;
     }
-    cfl.Add(step, last.cfl);
+    cfl.Add(step, last.cfl, grid, solver.state().vel, c.options.dt_s);
     if (!last.poisson_converged) ++unconverged;
     cfd::SurfaceForces f;
     if (!bodies.empty())

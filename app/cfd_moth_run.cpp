@@ -165,7 +165,7 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
                   step, r.time_s, r.flow.cfl, cfl.Explain().c_str(), checkpoint.c_str());
       break;
     }
-    cfl.Add(step, r.flow.cfl);
+    cfl.Add(step, r.flow.cfl, grid, flow.solver().state().vel, dt);
     const bool was_in_band = !fine_band.left();
     fine_band.Add(step, flow.bodies().surfaces_in_lab());
     if (was_in_band && fine_band.left()) std::printf("step %ld: %s\n", step, fine_band.Explain().c_str());

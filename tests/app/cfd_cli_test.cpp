@@ -114,6 +114,19 @@ TEST(CfdCliTest, ADivergingRunStopsKeepsItsLastCheckpointAndSaysWhy) {
   // It says that the time step is why: the CFL number passed 1 before the blow-up.
   EXPECT_NE(run.output.find("The CFL number first exceeded 1 at step"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("a smaller time.dt_s should hold"), std::string::npos) << run.output;
+  // And where: the centre of the cell of that step's largest CFL number, inside the 1 m box.
+  const std::size_t at = run.output.find("The CFL number first exceeded 1 at step");
+  long step = -1;
+  double x = -1, y = -1, z = -1;
+  ASSERT_EQ(std::sscanf(run.output.c_str() + at, "The CFL number first exceeded 1 at step %ld at (%lf, %lf, %lf) mm", &step,
+                        &x, &y, &z),
+            4)
+      << run.output;
+  for (const double mm : {x, y}) {
+    EXPECT_GT(mm, 0);
+    EXPECT_LT(mm, 1000);
+  }
+  EXPECT_NEAR(z, 1000 * 0.03125 / 2, 0.05);  // the one cell along z
   const std::string summary = testing::ReadText(dir.File("out/summary.json"));
   EXPECT_NE(summary.find("\"outcome\": \"diverged\""), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"largest_cfl\": "), std::string::npos) << summary;

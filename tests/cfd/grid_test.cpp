@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "core/input_error.h"
+#include "sim/cfd/diagnostics.h"
+#include "sim/cfd/flow_state.h"
 
 namespace hoverlab::cfd {
 namespace {
@@ -62,6 +67,36 @@ TEST(GridTest, RejectsAFineBandOutsideTheAxis) {
   spec.stretching.fine_max_m = 0.5;
   spec.stretching.fine_cells = 8;
   EXPECT_THROW(Axis(spec, "x"), InputError);
+}
+
+// The cell LargestCflCell names is the one whose CFL number CflNumber reports: one fast face on a
+// stretched grid (its two cells share it; the narrower one has the larger number), then a NaN,
+// which counts as the largest wherever it is.
+TEST(GridTest, TheLargestCflCellIsWhereTheCflNumberIs) {
+  Grid grid;
+  AxisSpec x{0, 1, 8, false, {}};
+  x.stretching.type = Stretching::Type::kTanh;
+  x.stretching.beta = 1.5;
+  grid.axis[0] = Axis(x, "x");
+  grid.axis[1] = Axis(AxisSpec{0, 1, 6, false, {}}, "y");
+  grid.axis[2] = Axis(AxisSpec{0, 1, 4, false, {}}, "z");
+  FlowState s = MakeFlowState(grid);
+  const double dt = 0.01;
+  s.vel[0](5, 2, 1) = 3;  // the face between cells 4 and 5 along x
+  s.vel[1](1, 1, 3) = 0.5;
+  const CflCell at = LargestCflCell(grid, s.vel, dt);
+  const int narrower = grid.axis[0].width(4) < grid.axis[0].width(5) ? 4 : 5;
+  EXPECT_EQ(at.i, narrower);
+  EXPECT_EQ(at.j, 2);
+  EXPECT_EQ(at.k, 1);
+  EXPECT_DOUBLE_EQ(at.cfl, dt * 3 / (2 * grid.axis[0].width(narrower)));
+  EXPECT_DOUBLE_EQ(at.cfl, CflNumber(grid, s.vel, dt));
+  s.vel[2](0, 3, 2) = std::numeric_limits<double>::quiet_NaN();  // the faces of cells (0, 3, 1) and (0, 3, 2)
+  const CflCell bad = LargestCflCell(grid, s.vel, dt);
+  EXPECT_TRUE(std::isinf(bad.cfl));
+  EXPECT_EQ(bad.i, 0);
+  EXPECT_EQ(bad.j, 3);
+  EXPECT_EQ(bad.k, 1);  // the first in index order
 }
 
 }  // namespace
