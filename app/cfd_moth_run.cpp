@@ -149,7 +149,7 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
   std::string outcome = "completed";
   std::vector<double> fz, side_force, stroke_plane_deg, body_pitch_deg, hinge_z_m;  // per step, as fz
   std::vector<FlightSample> pitch;                                      // per step, for pitch.png
-  double largest_roll = 0, largest_yaw = 0, largest_side_force = 0;
+  double largest_roll = 0, largest_yaw = 0;
   cfd::BodyAttitude attitude;
   int unconverged = 0;
   CflWatch cfl;
@@ -216,7 +216,6 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
       largest_yaw = std::max(largest_yaw, std::abs(attitude.yaw_rad));
     }
     // Every moth's: a mirror-symmetric one (3DoF, fixed, prescribed) shows the solver's asymmetry.
-    largest_side_force = std::max(largest_side_force, std::abs(r.force_N.y()));
     side_force.push_back(std::abs(r.force_N.y()));
     WriteCsvRow(csv, row);
     if (step % c.output.progress_every == 0 || step == steps) {
@@ -298,6 +297,7 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
             << ",\n  \"final_body_yaw_deg\": " << FormatNumber(attitude.yaw_rad * kDegPerRad)
             << ",\n  \"largest_abs_body_roll_deg\": " << FormatNumber(largest_roll * kDegPerRad)
             << ",\n  \"largest_abs_body_yaw_deg\": " << FormatNumber(largest_yaw * kDegPerRad);
+  const double largest_side_force = side_force.empty() ? 0.0 : *std::max_element(side_force.begin(), side_force.end());
   summary << ",\n  \"largest_abs_Fy_over_weight\": " << FormatNumber(largest_side_force / flow.weight_N());
   // Where the moth's surfaces went past the grid's finest cells (fine_band_watch.h).
   summary << ",\n  \"left_fine_band_at_step\": "
