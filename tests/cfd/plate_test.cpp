@@ -382,8 +382,14 @@ PlateCoefficients RunTranslatingPlate(const PlateSettings& s) {
 // +z, drag against the motion (−e_ψ, the tangential direction, the same along the radial span).
 // Averaged over [travel − 1.5, travel] chords of travel at r₂ (default travel 4 chords, an 86°
 // sweep; 300k cells, ≈ 12 s a run on 2 threads).
-// It runs the incremental projection (CfdOptions' default); the translating plate and the moth run
-// the non-incremental one.
+// It runs the non-incremental projection, as the moth and the translating plate do (PlateSettings;
+// PLATE_INCREMENTAL=1 for the pressure-increment form). Measured (2026-12-13, one core), c/h 8,
+// 2 cells thick, 64 steps per chord, surface integral (walls) [Dickinson]: α = 20°: C_L 0.69
+// (0.98) [1.14], C_D 0.55 (0.55) [0.59]; α = 45°: C_L 0.99 (1.01) [1.81], C_D 1.42 (1.65) [1.70].
+// At 45° the normal force (C_L + C_D)/√2 is 1.70 against Dickinson's 2.48 (−31 %), the chordwise
+// force (C_D − C_L)/√2 0.30 backwards against his 0.07 forwards: both short, the normal force most.
+// Until 2026-12-13 it ran the pressure-increment form (CfdOptions' default), which the figures
+// below are of:
 // Measured (2026-12-13, 2 threads), surface integral (walls) [Dickinson]:
 //   c/h 8, 2 cells thick, 64 steps per chord: α = 20°: C_L 1.27 (1.82) [1.14], C_D 0.74 (0.71) [0.59];
 //                                            α = 45°: C_L 1.08 (1.15) [1.81], C_D 1.44 (1.64) [1.70];
@@ -461,6 +467,7 @@ PlateCoefficients RunRevolvingPlate(const PlateSettings& s) {
   options.dt_s = c / (U * s.steps_per_chord);
   options.reference_velocity_m_s = U * tip / r2;
   options.divergence_tolerance = 1e-7;
+  options.incremental_pressure = s.incremental_pressure;
   options.Check(grid);
   FlowSolver solver(grid, bc, options);
   TriangleMesh mesh = PlateMesh(wing, s.thickness_cells * grid.min_width(), s.moth_planform ? 40 : 16);
