@@ -387,7 +387,7 @@ PlateCoefficients RunTranslatingPlate(const PlateSettings& s) {
 // 2 cells thick, 64 steps per chord, surface integral (walls) [Dickinson]: α = 20°: C_L 0.69
 // (0.98) [1.14], C_D 0.55 (0.55) [0.59]; α = 45°: C_L 0.99 (1.01) [1.81], C_D 1.42 (1.65) [1.70].
 // At 45° the normal force (C_L + C_D)/√2 is 1.70 against Dickinson's 2.48 (−31 %), the chordwise
-// force (C_D − C_L)/√2 0.30 backwards against his 0.07 forwards: both short, the normal force most.
+// force (C_D − C_L)/√2 0.30 backwards against his 0.07 forwards.
 // Until 2026-12-13 it ran the pressure-increment form (CfdOptions' default), which the figures
 // below are of:
 // Measured (2026-12-13, 2 threads), surface integral (walls) [Dickinson]:
