@@ -147,6 +147,17 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
     cfd::WriteCheckpoint(checkpoint, grid, dt, flow.solver().state(), flow.MotionRecord());
   };
   std::string outcome = "completed";
+  // Cycle means of F_z over the whole wingbeats (counted from t = 0) that this run has every step
+  // of: wingbeat b holds steps b·N + 1 … (b + 1)·N, fz[i] is step first_step + 1 + i.
+  const long per_beat = std::lround(steps_per_wingbeat);
+  const bool whole_beats = per_beat >= 1 && std::abs(steps_per_wingbeat - static_cast<double>(per_beat)) < 1e-6;
+  // The control-volume estimate of each wingbeat's F_z (momentum_balance.h) needs a closed box:
+  // walls and periodic faces only (no inflow, outflow or jet patch).
+  const bool closed_box = std::all_of(std::begin(c.boundaries.face), std::end(c.boundaries.face), [](const auto& f) {
+    return f.type == cfd::BoundaryType::kWall || f.type == cfd::BoundaryType::kPeriodic;
+  });
+  const double start_momentum_z = flow.FluidMomentumNs().z();
+  std::vector<double> walls_fz, fluid_pz;  // per step, as fz: the control volume's terms
   std::vector<double> fz, side_force, stroke_plane_deg, body_pitch_deg, hinge_z_m;  // per step, as fz
   std::vector<FlightSample> pitch;                                      // per step, for pitch.png
   double largest_roll = 0, largest_yaw = 0;
@@ -154,6 +165,19 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
   int unconverged = 0;
   CflWatch cfl;
   FineBandWatch fine_band(grid);
+  auto mean_over = [&](long from_beat, long to_beat, const std::vector<double>& values = {}) {
+    const std::vector<double>& v = values.empty() ? fz : values;
+    double sum = 0;
+    for (long n = from_beat * per_beat; n < to_beat * per_beat; ++n) sum += v[n - first_step];
+    return sum / static_cast<double>((to_beat - from_beat) * per_beat);
+  };
+  // Wingbeat b's F_z by the control volume: the walls' mean force on the fluid less the fluid's
+  // momentum change over the wingbeat (P at step b·N is the state before the wingbeat's first step).
+  auto control_volume_fz = [&](long b) {
+    auto momentum_at = [&](long step) { return step == first_step ? start_momentum_z : fluid_pz[step - first_step - 1]; };
+    const double change = momentum_at((b + 1) * per_beat) - momentum_at(b * per_beat);
+    return mean_over(b, b + 1, walls_fz) - change / (static_cast<double>(per_beat) * dt);
+  };
   const auto start = std::chrono::steady_clock::now();
   while (flow.solver().state().step < steps) {
     const cfd::MothStepRecord r = flow.Step();
@@ -171,6 +195,8 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
     if (was_in_band && fine_band.left()) std::printf("step %ld: %s\n", step, fine_band.Explain().c_str());
     if (!r.flow.poisson_converged) ++unconverged;
     fz.push_back(r.force_N.z());
+    walls_fz.push_back(r.wall_force_on_fluid_N.z());
+    fluid_pz.push_back(r.fluid_momentum_Ns.z());
     const Eigen::Vector3d wings = r.parts[cfd::kMothLeftWing].force_N + r.parts[cfd::kMothRightWing].force_N;
     const Eigen::Vector3d body = r.parts[cfd::kMothBody].force_N;
     const cfd::MothPlacement& p = r.placement_now;
@@ -228,6 +254,15 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
                     attitude.yaw_rad * kDegPerRad, r.force_N.y() / flow.weight_N());
       std::printf("\n");
     }
+    // A wingbeat this run has every step of has just ended: its mean, which forces.csv (written
+    // at the end) would otherwise show only then.
+    if (whole_beats && step % per_beat == 0 && step - per_beat >= first_step) {
+      const long b = step / per_beat - 1;
+      std::printf("wingbeat %ld (steps %ld-%ld): mean Fz/W %.4f (surface integral)", b + 1, b * per_beat + 1, step,
+                  mean_over(b, b + 1) / flow.weight_N());
+      if (closed_box) std::printf(", %.4f (control volume)", control_volume_fz(b) / flow.weight_N());
+      std::printf("\n");
+    }
     if (c.output.checkpoint_every > 0 && step % c.output.checkpoint_every == 0) write_checkpoint();
     if (c.output.fields_every > 0 && step % c.output.fields_every == 0) write_fields(step);
     if (options.progress) options.progress(step, steps);
@@ -237,24 +272,15 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
     write_checkpoint();
     write_fields(flow.solver().state().step);
   }
-  // Cycle means of F_z over the whole wingbeats (counted from t = 0) that this run has every step
-  // of: wingbeat b holds steps b·N + 1 … (b + 1)·N, fz[i] is step first_step + 1 + i.
-  const long per_beat = std::lround(steps_per_wingbeat);
   const long last_step = first_step + static_cast<long>(fz.size());
   const long first_beat = (first_step + per_beat - 1) / per_beat, end_beat = last_step / per_beat;
   const long beats = std::max(0L, end_beat - first_beat);
-  auto mean_over = [&](long from_beat, long to_beat, const std::vector<double>& values = {}) {
-    const std::vector<double>& v = values.empty() ? fz : values;
-    double sum = 0;
-    for (long n = from_beat * per_beat; n < to_beat * per_beat; ++n) sum += v[n - first_step];
-    return sum / static_cast<double>((to_beat - from_beat) * per_beat);
-  };
   std::ostringstream summary;
   summary << "{\n  \"outcome\": \"" << outcome << "\",\n  \"first_step\": " << first_step
           << ",\n  \"step\": " << flow.solver().state().step << ",\n  \"time_s\": "
           << FormatNumber(flow.solver().time_s()) << ",\n  \"wingbeats_completed\": " << beats
           << ",\n  \"weight_N\": " << FormatNumber(flow.weight_N());
-  if (beats >= 1 && std::abs(steps_per_wingbeat - static_cast<double>(per_beat)) < 1e-6) {
+  if (beats >= 1 && whole_beats) {
     summary << ",\n  \"last_wingbeat_mean_Fz_over_weight\": "
             << FormatNumber(mean_over(end_beat - 1, end_beat) / flow.weight_N());
     const long after_first = std::max(first_beat, 1L);
@@ -276,7 +302,22 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
       for (long n = b * per_beat; n < (b + 1) * per_beat; ++n) m = std::max(m, side_force[n - first_step]);
       largest.push_back(m / flow.weight_N());
     }
-    summary << ",\n  \"wingbeat_largest_abs_Fy_over_weight\": " << list(largest);
+    summary << ",\n  \"first_wingbeat\": " << first_beat
+            << ",\n  \"wingbeat_largest_abs_Fy_over_weight\": " << list(largest);
+  }
+  if (beats >= 1 && whole_beats) {
+    // Each whole wingbeat's mean F_z, by the surface integral and (closed boxes) the control volume.
+    std::vector<double> surface, control_volume;
+    for (long b = first_beat; b < end_beat; ++b) {
+      surface.push_back(mean_over(b, b + 1) / flow.weight_N());
+      if (closed_box) control_volume.push_back(control_volume_fz(b) / flow.weight_N());
+    }
+    summary << ",\n  \"wingbeat_mean_Fz_over_weight\": " << list(surface);
+    // With the fluid's momentum at the first step, which forces.csv (from the step after) lacks: a
+    // start from rest has some, the projection's flow around the wings moving at t = 0.
+    if (closed_box)
+      summary << ",\n  \"wingbeat_mean_Fz_over_weight_control_volume\": " << list(control_volume)
+              << ",\n  \"first_step_fluid_momentum_z_Ns\": " << FormatNumber(start_momentum_z);
   }
   if (c.moth->motion == cfd::MothCfdSetup::Motion::kFree && beats >= 1) {
     // The free moth's wingbeat means (MODEL.md's stability measure is over the stroke plane's).
@@ -286,7 +327,7 @@ int RunMothCfd(const cfd::CfdCase& c, long steps, const std::string& out_dir, co
       return m;
     };
     const std::vector<double> beta = means(stroke_plane_deg);
-    summary << ",\n  \"first_wingbeat\": " << first_beat << ",\n  \"wingbeat_mean_stroke_plane_deg\": " << list(beta)
+    summary << ",\n  \"wingbeat_mean_stroke_plane_deg\": " << list(beta)
             << ",\n  \"wingbeat_mean_body_pitch_deg\": " << list(means(body_pitch_deg))
             << ",\n  \"wingbeat_mean_hinge_z_m\": " << list(means(hinge_z_m));
     if (first_beat == 0)  // over the wingbeats from t = 0: the measure of the study's Figs. 9 and 13

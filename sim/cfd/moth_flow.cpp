@@ -189,9 +189,13 @@ MothStepRecord MothFlow::Measure(const StepStats& flow, const PlacementStats& pl
   r.loads6.wing_moment_in_lab_Nm = parts[kMothLeftWing].moment_Nm + parts[kMothRightWing].moment_Nm;
   r.wall_force_on_fluid_N =
       WallPressureForceOnFluid(solver_.grid(), solver_.boundaries(), solver_.state(), o.density_kg_m3);
-  const std::vector<std::uint8_t>* solid[3] = {&bodies_->solid(0), &bodies_->solid(1), &bodies_->solid(2)};
-  r.fluid_momentum_Ns = FluidMomentum(solver_.grid(), solver_.state(), solid, o.density_kg_m3);
+  r.fluid_momentum_Ns = FluidMomentumNs();
   return r;
+}
+
+Eigen::Vector3d MothFlow::FluidMomentumNs() const {
+  const std::vector<std::uint8_t>* solid[3] = {&bodies_->solid(0), &bodies_->solid(1), &bodies_->solid(2)};
+  return FluidMomentum(solver_.grid(), solver_.state(), solid, solver_.options().density_kg_m3);
 }
 
 }  // namespace hoverlab::cfd

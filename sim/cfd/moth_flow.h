@@ -76,6 +76,9 @@ class MothFlow {
   const MovingGhostCells& bodies() const { return *bodies_; }
   const MothPlacement& placement() const { return placement_; }
   double weight_N() const { return model_.total_mass_kg * model_.gravity_m_s2; }
+  // ρ Σ u dV of the fluid outside the parts as they are placed now (momentum_balance.h): what Step
+  // records as fluid_momentum_Ns, for the state Start or Resume left.
+  Eigen::Vector3d FluidMomentumNs() const;
 
  private:
   MothPlacement PlacementOf(const FlightState<double>& y, const FlightState<double>& derivative) const;

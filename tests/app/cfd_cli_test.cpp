@@ -311,7 +311,8 @@ std::string TinyMothCaseAs(const std::string& kind) {
   return text;
 }
 
-// A fixed-body hover writes lift.png; `hoverlab figure lift` draws several such runs on one axis and
+// A fixed-body hover writes lift.png and each wingbeat's mean F_z by the surface integral and the
+// control volume (summary.json, and a line when the wingbeat ends); `hoverlab figure lift` draws several such runs on one axis and
 // prints what it draws: each run's wingbeat means (those of summary.json) and the quasi-steady
 // wings' cycle mean. A folder whose case is not a fixed-body hover is refused with status 2,
 // naming the key, and nothing is written.
@@ -333,6 +334,40 @@ TEST(CfdCliTest, AFixedBodyHoverDrawsItsLiftBesideTheQuasiSteadyWings) {
   std::snprintf(expected, sizeof expected, "fixed: F_z/W wingbeat means 1: %.4f\n",
                 summary["last_wingbeat_mean_Fz_over_weight"].get<double>());
   EXPECT_NE(figure.output.find(expected), std::string::npos) << expected << " not in " << figure.output;
+  // The wingbeat's mean by the surface integral and by the control volume of the closed box (the
+  // walls' force on the fluid less the fluid's momentum change, from rest): those of forces.csv's
+  // columns, in summary.json and in the line the run printed when the wingbeat ended.
+  const CsvTable forces = ReadCsv(dir.File("fixed/forces.csv"));
+  ASSERT_EQ(forces.rows.size(), 80u);
+  auto column = [&](const char* name) {
+    const auto at = std::find(forces.header.begin(), forces.header.end(), name);
+    EXPECT_NE(at, forces.header.end()) << name;
+    return static_cast<std::size_t>(at - forces.header.begin());
+  };
+  const std::size_t fz = column("Fz_N"), walls = column("Fz_walls_on_fluid_N"), momentum = column("Pz_fluid_Ns");
+  const double weight = summary["weight_N"].get<double>(), period = 80 * 0.0005;  // the case's dt_s
+  double surface = 0, control_volume = 0;
+  for (const auto& row : forces.rows) {
+    surface += row[fz] / 80 / weight;
+    control_volume += row[walls] / 80 / weight;
+  }
+  // The momentum at step 0 is summary.json's: not 0 from rest, the wings move at t = 0.
+  const double start_momentum = summary["first_step_fluid_momentum_z_Ns"].get<double>();
+  EXPECT_NE(start_momentum, 0.0);
+  control_volume -= (forces.rows.back()[momentum] - start_momentum) / period / weight;
+  ASSERT_EQ(summary["wingbeat_mean_Fz_over_weight"].size(), 1u) << summary.dump(2);
+  ASSERT_EQ(summary["wingbeat_mean_Fz_over_weight_control_volume"].size(), 1u) << summary.dump(2);
+  const double printed_surface = summary["wingbeat_mean_Fz_over_weight"][0].get<double>();
+  const double printed_cv = summary["wingbeat_mean_Fz_over_weight_control_volume"][0].get<double>();
+  // forces.csv and summary.json keep 10 significant digits: a relative 1e-9, or 1e-9 of the
+  // weight for a momentum term that cancels.
+  EXPECT_NEAR(printed_surface, surface, 1e-9 * std::max(1.0, std::abs(surface)));
+  EXPECT_NEAR(printed_cv, control_volume, 1e-9 * std::max(1.0, std::abs(control_volume)));
+  EXPECT_EQ(summary["last_wingbeat_mean_Fz_over_weight"], summary["wingbeat_mean_Fz_over_weight"][0]);
+  char line[800];
+  std::snprintf(line, sizeof line, "wingbeat 1 (steps 1-80): mean Fz/W %.4f (surface integral), %.4f", printed_surface,
+                printed_cv);
+  EXPECT_NE(run.output.find(line), std::string::npos) << line << " not in " << run.output;
   // manduca_trimmed.json is trimmed so that the quasi-steady cycle-mean vertical force is the weight
   // (sim/flight/trim.h, to 1e-6 of it): the figure's lab-frame turn of the wing forces must give 1
   // to the 4 printed decimals.
@@ -399,6 +434,14 @@ TEST(CfdCliTest, AMovingMothRestartedFromItsCheckpointContinuesBitForBit) {
       EXPECT_EQ(ss["wingbeats_completed"], 1);
       EXPECT_EQ(ss["last_wingbeat_mean_Fz_over_weight"], fs["last_wingbeat_mean_Fz_over_weight"]);
       EXPECT_EQ(ss["mean_Fz_over_weight_after_first_wingbeat"], fs["mean_Fz_over_weight_after_first_wingbeat"]);
+      // Wingbeat 2's control volume takes the fluid's momentum at step 80, which the restarted run
+      // measured itself: the same number.
+      const char* cv = "wingbeat_mean_Fz_over_weight_control_volume";
+      ASSERT_EQ(fs[cv].size(), 2u) << fs.dump(2);
+      ASSERT_EQ(ss[cv].size(), 1u) << ss.dump(2);
+      EXPECT_EQ(ss[cv][0], fs[cv][1]);
+      EXPECT_NE(second.output.find("wingbeat 2 (steps 81-160): mean Fz/W"), std::string::npos) << second.output;
+      EXPECT_EQ(second.output.find("wingbeat 1 "), std::string::npos) << second.output;  // not all its steps
     } else {
       EXPECT_EQ(ss["wingbeats_completed"], 0);
     }
