@@ -387,7 +387,12 @@ PlateCoefficients RunTranslatingPlate(const PlateSettings& s) {
 // 2 cells thick, 64 steps per chord, surface integral (walls) [Dickinson]: α = 20°: C_L 0.69
 // (0.98) [1.14], C_D 0.55 (0.55) [0.59]; α = 45°: C_L 0.99 (1.01) [1.81], C_D 1.42 (1.65) [1.70].
 // At 45° the normal force (C_L + C_D)/√2 is 1.70 against Dickinson's 2.48 (−31 %), the chordwise
-// force (C_D − C_L)/√2 0.30 backwards against his 0.07 forwards.
+// force (C_D − C_L)/√2 0.30 backwards against his 0.07 forwards. At c/h 16 (2 cells thick, 128
+// steps per chord, PLATE_ALPHA=45 PLATE_CELLS=16 PLATE_STEPS=128, 2026-12-14, one thread beside a
+// CI run: 2205 s): C_L 0.95 (1.00), C_D 1.17 (1.20): the lift unchanged, the drag 18 % lower, the
+// normal force 1.50 (−40 %), the chordwise force 0.15 backwards; within 6 % of the
+// pressure-increment form's c/h 16 figures below, so at this resolution the projection's form
+// hardly matters and the plate stays a third to a half short of the fit.
 // Until 2026-12-13 it ran the pressure-increment form (CfdOptions' default), which the figures
 // below are of:
 // Measured (2026-12-13, 2 threads), surface integral (walls) [Dickinson]:
