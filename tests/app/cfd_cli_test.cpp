@@ -312,10 +312,10 @@ std::string TinyMothCaseAs(const std::string& kind) {
 }
 
 // A fixed-body hover writes lift.png and each wingbeat's mean F_z by the surface integral and the
-// control volume (summary.json, and a line when the wingbeat ends); `hoverlab figure lift` draws several such runs on one axis and
-// prints what it draws: each run's wingbeat means (those of summary.json) and the quasi-steady
-// wings' cycle mean. A folder whose case is not a fixed-body hover is refused with status 2,
-// naming the key, and nothing is written.
+// control volume (summary.json, and a line when the wingbeat ends); `hoverlab figure lift` draws
+// several such runs on one axis and prints what it draws: each run's wingbeat means (those of
+// summary.json) and the quasi-steady wings' cycle mean. A folder whose case is not a fixed-body
+// hover is refused with status 2, naming the key, and nothing is written.
 TEST(CfdCliTest, AFixedBodyHoverDrawsItsLiftBesideTheQuasiSteadyWings) {
   TempDir dir;
   const auto run =
@@ -335,7 +335,7 @@ TEST(CfdCliTest, AFixedBodyHoverDrawsItsLiftBesideTheQuasiSteadyWings) {
                 summary["last_wingbeat_mean_Fz_over_weight"].get<double>());
   EXPECT_NE(figure.output.find(expected), std::string::npos) << expected << " not in " << figure.output;
   // The wingbeat's mean by the surface integral and by the control volume of the closed box (the
-  // walls' force on the fluid less the fluid's momentum change, from rest): those of forces.csv's
+  // walls' force on the fluid less the fluid's momentum change over it): those of forces.csv's
   // columns, in summary.json and in the line the run printed when the wingbeat ended.
   const CsvTable forces = ReadCsv(dir.File("fixed/forces.csv"));
   ASSERT_EQ(forces.rows.size(), 80u);
@@ -345,6 +345,7 @@ TEST(CfdCliTest, AFixedBodyHoverDrawsItsLiftBesideTheQuasiSteadyWings) {
     return static_cast<std::size_t>(at - forces.header.begin());
   };
   const std::size_t fz = column("Fz_N"), walls = column("Fz_walls_on_fluid_N"), momentum = column("Pz_fluid_Ns");
+  ASSERT_LT(std::max({fz, walls, momentum}), forces.columns());
   const double weight = summary["weight_N"].get<double>(), period = 80 * 0.0005;  // the case's dt_s
   double surface = 0, control_volume = 0;
   for (const auto& row : forces.rows) {
