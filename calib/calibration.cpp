@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/dense_solvers.h"
 #include "core/input_error.h"
 
 namespace hoverlab {
@@ -125,12 +126,12 @@ CalibrationResult CalibrateCamera(const std::vector<Eigen::Vector3d>& object,
     b(r) = u;
     b(r + 1) = v;
   }
-  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
-  if (qr.rank() < 11) {
+  const LeastSquaresSolution solution = LeastSquares(A, b);
+  if (solution.rank < 11) {
     throw InputError("calibration points do not determine the 11 DLT parameters (rank " +
-                     std::to_string(qr.rank()) + " of 11); add points spread through the volume");
+                     std::to_string(solution.rank) + " of 11); add points spread through the volume");
   }
-  const Eigen::VectorXd L = qr.solve(b);
+  const Eigen::VectorXd& L = solution.x;
 
   CalibrationResult result;
   for (int k = 0; k < 11; ++k) result.camera.L[k] = L(k);

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/constants.h"
+#include "core/dense_solvers.h"
 #include "core/input_error.h"
 #include "tracking/gap_filling.h"
 
@@ -27,7 +28,7 @@ bool FitQuadratic(const std::vector<double>& y, int center, int w, Eigen::Vector
     ++rows;
   }
   if (rows < 5) return false;
-  *coefficients = A.topRows(rows).colPivHouseholderQr().solve(b.head(rows));
+  *coefficients = LeastSquares(A.topRows(rows), b.head(rows)).x;
   return true;
 }
 

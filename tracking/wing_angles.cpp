@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/dense_solvers.h"
 #include "tracking/gap_filling.h"
 
 namespace hoverlab {
@@ -46,7 +47,7 @@ HingeFit FitHinge(const std::vector<Eigen::Vector3d>& tip, const std::vector<Eig
       A.row(static_cast<Eigen::Index>(i)) << 2 * q.x(), 2 * q.y(), 2 * q.z(), 1.0;
       b(static_cast<Eigen::Index>(i)) = q.squaredNorm();
     }
-    const Eigen::Vector4d solution = A.colPivHouseholderQr().solve(b);
+    const Eigen::Vector4d solution = LeastSquares(A, b).x;
     fit.hinge_in_body = centroid + solution.head<3>();
     fit.tip_radius = std::sqrt(std::max(0.0, solution(3) + solution.head<3>().squaredNorm()));
   } else {
@@ -61,7 +62,7 @@ HingeFit FitHinge(const std::vector<Eigen::Vector3d>& tip, const std::vector<Eig
       A.row(static_cast<Eigen::Index>(i)) << 2 * x, 2 * y, 1.0;
       b(static_cast<Eigen::Index>(i)) = x * x + y * y;
     }
-    const Eigen::Vector3d solution = A.colPivHouseholderQr().solve(b);
+    const Eigen::Vector3d solution = LeastSquares(A, b).x;
     fit.hinge_in_body = centroid + solution(0) * e1 + solution(1) * e2;
     fit.tip_radius = std::sqrt(std::max(0.0, solution(2) + solution(0) * solution(0) + solution(1) * solution(1)));
   }

@@ -1,11 +1,12 @@
 #include "sim/flight/delay_roots.h"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <numbers>
+
+#include "core/dense_solvers.h"
 
 namespace hoverlab {
 namespace {
@@ -53,8 +54,8 @@ int NodesFor(const DelayTerm& term, double spectral_scale, const RootOptions& op
 double SpectralScale(const LinearDelaySystem& system) {
   Eigen::MatrixXd undelayed = system.A0;
   for (const DelayTerm& term : system.terms) undelayed += term.B * term.C;
-  const double a = undelayed.eigenvalues().cwiseAbs().maxCoeff();
-  const double b = system.A0.eigenvalues().cwiseAbs().maxCoeff();
+  const double a = Eigenvalues(undelayed).cwiseAbs().maxCoeff();
+  const double b = Eigenvalues(system.A0).cwiseAbs().maxCoeff();
   return std::max(a, b);
 }
 
@@ -103,7 +104,7 @@ Eigen::MatrixXd CollocatedGenerator(const LinearDelaySystem& system, const RootO
 
 CharacteristicRoot RightmostRoot(const LinearDelaySystem& system, const RootOptions& options) {
   const Eigen::MatrixXd G = CollocatedGenerator(system, options);
-  const Eigen::VectorXcd eigenvalues = Eigen::EigenSolver<Eigen::MatrixXd>(G, false).eigenvalues();
+  const Eigen::VectorXcd eigenvalues = Eigenvalues(G);
   std::vector<std::complex<double>> candidates;
   for (const auto& e : eigenvalues) {
     if (e.imag() >= 0) candidates.push_back(e);

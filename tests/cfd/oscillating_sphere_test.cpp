@@ -20,6 +20,7 @@
 #include <numbers>
 #include <vector>
 
+#include "core/dense_solvers.h"
 #include "sim/cfd/body_meshes.h"
 #include "sim/cfd/moving_body.h"
 #include "sim/cfd/moving_surface_forces.h"
@@ -118,7 +119,7 @@ HarmonicFit FitLastPeriod(const SphereRun& run, int harmonics) {
     b[r] = run.fx[first + r];
   }
   HarmonicFit fit;
-  fit.coefficients = a.colPivHouseholderQr().solve(b);
+  fit.coefficients = LeastSquares(a, b).x;
   fit.residual_rms = std::sqrt((a * fit.coefficients - b).squaredNorm() / n);
   for (int r = first + 1; r < static_cast<int>(run.t.size()); ++r)
     fit.max_step_change = std::max(fit.max_step_change, std::abs(run.fx[r] - run.fx[r - 1]));

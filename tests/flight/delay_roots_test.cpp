@@ -2,11 +2,11 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <cmath>
 #include <numbers>
 
+#include "core/dense_solvers.h"
 #include "sim/flight/linearisation.h"
 #include "tests/flight/default_moth.h"
 
@@ -45,7 +45,7 @@ TEST(DelayRootsTest, WithoutDelaysTheRootsAreEigenvalues) {
   Eigen::MatrixXd A(3, 3);
   A << -1, 2, 0, -3, -1, 1, 0, 0.5, -4;
   LinearDelaySystem system{A, {{0.0, Eigen::MatrixXd::Identity(3, 3), 0.1 * Eigen::MatrixXd::Identity(3, 3)}}};
-  const Eigen::VectorXcd e = (A + 0.1 * Eigen::MatrixXd::Identity(3, 3)).eigenvalues();
+  const Eigen::VectorXcd e = Eigenvalues(A + 0.1 * Eigen::MatrixXd::Identity(3, 3));
   double rightmost = -1e300;
   for (const auto& x : e) rightmost = std::max(rightmost, x.real());
   const CharacteristicRoot r = RightmostRoot(system);

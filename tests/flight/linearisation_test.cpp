@@ -2,13 +2,13 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
 #include <vector>
 
+#include "core/dense_solvers.h"
 #include "sim/flight/two_body_dynamics.h"
 #include "tests/flight/default_moth.h"
 
@@ -41,13 +41,13 @@ TEST(LinearisationTest, PurePitchCaseIsTheClassicHoveringModel) {
 
   const LinearDelaySystem system = LinearisedClosedLoop(p, {ControllerType::kOpenLoop});
   ASSERT_EQ(system.A0.rows(), 4);
-  const auto ours = Sorted(system.A0.eigenvalues());
+  const auto ours = Sorted(Eigenvalues(system.A0));
 
   Eigen::Matrix3d companion = Eigen::Matrix3d::Zero();  // of s³ + a2 s² + a1 s + a0
   const double a2 = -(X_u / m + M_q / I), a1 = X_u * M_q / (m * I), a0 = g * M_u / I;
   companion << -a2, -a1, -a0, 1, 0, 0, 0, 1, 0;
   Eigen::VectorXcd expected(4);
-  expected << companion.eigenvalues(), std::complex<double>(Z_w / m, 0);
+  expected << Eigenvalues(companion), std::complex<double>(Z_w / m, 0);
   const auto classic = Sorted(expected);
   for (int k = 0; k < 4; ++k) {
     // Round-off: the roots are ~10/s, the matrices hold entries up to ~50/s².
