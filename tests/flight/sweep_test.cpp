@@ -110,17 +110,21 @@ TEST(SweepTest, MergedSharesEqualTheWholeMap) {
 }
 
 // The rule for "away from the boundary" is map_agreement.h's: |σ − ln(20°/10°)/D| ≥ 1/D.
+// 20 × 20 cells over the study's ranges (its figures have 100 × 100): 390 of 400 gain cells and
+// 332 of 400 latency cells are away from the boundary, and all of them agreed (2026-12-14). At
+// 40 × 40 (at least 97 % agreed there too) the latency map cost 59 s of the sanitizer run and 5 s
+// of the release one; at 20 × 20, 0.4 s in release.
 void ExpectAgreement(SweepVariables vary) {
   const ReducedModel model = testing::DefaultReducedModel();
-  const SweepOptions options = StudySweep(vary, 40);
+  const SweepOptions options = StudySweep(vary, 20);
   FlightRunOptions run;
   const SweepMap map = RunSweep(model, {ControllerType::kNeurosensory, 0.2, 0.1, 0.1, 1}, Tilt10(), run, options);
   AgreementOptions agreement_options;
   agreement_options.duration_s = run.duration_wingbeats * model.period_s;
   agreement_options.initial_tilt_rad = 10 * kRadPerDeg;
   const MapAgreement a = CompareWithRoots(map, agreement_options);
-  EXPECT_EQ(a.cells, 1600);
-  EXPECT_GT(a.cells_away, 1200);  // the rule leaves most of the map in
+  EXPECT_EQ(a.cells, 400);
+  EXPECT_GT(a.cells_away, 300);  // the rule leaves most of the map in
   EXPECT_GE(a.fraction_away(), 0.97) << a.agree_away << "/" << a.cells_away;
 }
 
