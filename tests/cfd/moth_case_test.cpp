@@ -7,9 +7,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "core/input_error.h"
 #include "sim/cfd/case_file.h"
@@ -24,14 +27,18 @@ const std::string kCases = std::string(HOVERLAB_DATA_DIR) + "/cases/";
 
 TEST(MothCaseTest, ShippedMothCasesLoadAndRoundTrip) {
   testing::TempDir dir;
-  for (const char* name : {"moth_hover_fixed", "moth_hover_fixed_96", "moth_hover_fixed_128", "moth_hover_fixed_640",
-                           "moth_free_open_loop", "moth_free_idealised",
-                           "moth_free_case1", "moth_free_case2", "moth_vortex_ring", "moth_vortex_ring_6dof",
-                           "moth_vortex_ring_idealised", "moth_free_case1_heavy_hinge", "moth_free_idealised_128",
-                           "moth_free_case1_128"}) {
+  // Every moth case shipped (data/cases/moth_*.json), so that a new one cannot be left out.
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(kCases)) {
+    const std::string file = entry.path().filename().string();
+    if (file.starts_with("moth_") && entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  EXPECT_GE(names.size(), 16u);  // as shipped on 2026-12-14
+  for (const std::string& name : names) {
     const CfdCase c = LoadCfdCase(kCases + name + ".json");
     ASSERT_TRUE(c.moth.has_value()) << name;
-    const CfdCase d = LoadCfdCase(dir.Write(std::string(name) + ".json", CaseToJson(c).dump(2)));
+    const CfdCase d = LoadCfdCase(dir.Write(name + ".json", CaseToJson(c).dump(2)));
     EXPECT_EQ(CaseToJson(c), CaseToJson(d)) << name;
     // Two cells of the finest spacing: each side of the plate has its own ghost layer.
     EXPECT_NEAR(c.moth->WingThickness(c.MakeGrid()) / c.MakeGrid().min_width(), 2.0, 1e-12);
