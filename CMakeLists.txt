@@ -30,6 +30,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 
 add_subdirectory(core)
+add_subdirectory(codecs)
 add_subdirectory(calib)
 add_subdirectory(tracking)
 add_subdirectory(sim/model)

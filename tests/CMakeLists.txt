@@ -93,7 +93,7 @@ target_compile_definitions(tracking_test PRIVATE HOVERLAB_DATA_DIR="${PROJECT_SO
 include(${PROJECT_SOURCE_DIR}/cmake/opencv_subset.cmake)
 target_compile_definitions(tracking_test PRIVATE HOVERLAB_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 target_include_directories(tracking_test SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})
-target_link_libraries(tracking_test PRIVATE ${OPENCV_SUBSET_LIBRARIES})
+target_link_libraries(tracking_test PRIVATE ${OPENCV_SUBSET_LIBRARIES} ${OPENCV_CODEC_LIBRARIES})
 
 hoverlab_test_binary(render_test LABEL unit
   SOURCES render/line_plot_test.cpp render/heat_map_test.cpp render/gl_camera_test.cpp render/moth_scene_test.cpp render/osmesa_renderer_test.cpp

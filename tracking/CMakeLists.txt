@@ -16,6 +16,6 @@ add_library(hoverlab_tracking
   cine_video_source.cpp
   point_tracker.cpp
   wingtip_finder.cpp)
-target_link_libraries(hoverlab_tracking PUBLIC hoverlab_calib PkgConfig::GSL PRIVATE ${OPENCV_SUBSET_LIBRARIES})
+target_link_libraries(hoverlab_tracking PUBLIC hoverlab_calib hoverlab_codecs PkgConfig::GSL PRIVATE ${OPENCV_SUBSET_LIBRARIES})
 target_include_directories(hoverlab_tracking SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})
 hoverlab_target_defaults(hoverlab_tracking)

@@ -3,9 +3,6 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "core/input_error.h"
 #include "tracking/cine_video_source.h"
@@ -15,50 +12,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
-VideoFrame FromMat(const cv::Mat& input, const std::string& path) {
-  cv::Mat grey;
-  if (input.channels() == 3) {
-    cv::cvtColor(input, grey, cv::COLOR_BGR2GRAY);
-  } else if (input.channels() == 4) {
-    cv::cvtColor(input, grey, cv::COLOR_BGRA2GRAY);
-  } else {
-    grey = input;
-  }
-  VideoFrame frame;
-  frame.width = grey.cols;
-  frame.height = grey.rows;
-  if (grey.depth() == CV_8U) {
-    frame.bit_depth = 8;
-  } else if (grey.depth() == CV_16U) {
-    frame.bit_depth = 16;
-  } else {
-    throw InputError::In(path, "unsupported pixel type (expected 8- or 16-bit grey or colour)");
-  }
-  frame.pixels.resize(static_cast<std::size_t>(frame.width) * frame.height);
-  for (int y = 0; y < frame.height; ++y) {
-    for (int x = 0; x < frame.width; ++x) {
-      frame.pixels[static_cast<std::size_t>(y) * frame.width + x] =
-          frame.bit_depth == 8 ? grey.at<std::uint8_t>(y, x) : grey.at<std::uint16_t>(y, x);
-    }
-  }
-  return frame;
-}
-
 // Sequential decoding: frame k is the k-th frame the decoder returns. Going back reopens the
 // file and decodes forward again, which is slow but never off by one.
-class OpenCvVideoSource : public VideoSource {
+class DecodedVideoSource : public VideoSource {
  public:
-  explicit OpenCvVideoSource(const std::string& path) : path_(path) {
+  explicit DecodedVideoSource(const std::string& path) : path_(path) {
     Reopen();
-    info_.frame_rate_hz = capture_.get(cv::CAP_PROP_FPS);
-    info_.description = "video decoded by OpenCV (" + capture_.getBackendName() + ")";
+    info_.frame_rate_hz = decoder_->FramesPerS();
+    info_.description = "video decoded by OpenCV (" + decoder_->Backend() + ")";
     // The container's frame count is a guess for many codecs: count by decoding.
-    cv::Mat frame;
-    while (capture_.grab()) ++info_.frame_count;
+    while (decoder_->Grab()) ++info_.frame_count;
     if (info_.frame_count == 0) throw InputError::In(path_, "no decodable frames (empty, truncated or not a video)");
     Reopen();
-    if (!capture_.read(frame) || frame.empty()) throw InputError::In(path_, "frame 0 cannot be decoded");
-    const VideoFrame first = FromMat(frame, path_);
+    VideoFrame first;
+    std::string error;
+    if (!decoder_->Read(&first, &error)) throw InputError::In(path_, "frame 0 " + error);
     info_.width = first.width;
     info_.height = first.height;
     info_.bit_depth = first.bit_depth;
@@ -73,27 +41,25 @@ class OpenCvVideoSource : public VideoSource {
     }
     if (index < next_) Reopen();
     while (next_ < index) {
-      if (!capture_.grab()) throw InputError::In(path_, "frame " + std::to_string(next_) + " cannot be decoded");
+      if (!decoder_->Grab()) throw InputError::In(path_, "frame " + std::to_string(next_) + " cannot be decoded");
       ++next_;
     }
-    cv::Mat mat;
-    if (!capture_.read(mat) || mat.empty()) {
-      throw InputError::In(path_, "frame " + std::to_string(index) + " cannot be decoded (truncated or corrupt file?)");
-    }
+    VideoFrame frame;
+    std::string error;
+    if (!decoder_->Read(&frame, &error)) throw InputError::In(path_, "frame " + std::to_string(index) + " " + error);
     ++next_;
-    return FromMat(mat, path_);
+    return frame;
   }
 
  private:
   void Reopen() {
-    capture_.release();
-    // FFmpeg only: OpenCV's other backends (GStreamer, camera drivers) probe devices and plugins
-    // for a file FFmpeg refused, which is slow and leaks inside those libraries.
-    if (!capture_.open(path_, cv::CAP_FFMPEG)) throw InputError::In(path_, "cannot open as a video (FFmpeg)");
+    decoder_.reset();
+    decoder_ = Codecs().open_decoder(path_);
+    if (!decoder_) throw InputError::In(path_, "cannot open as a video (FFmpeg)");
     next_ = 0;
   }
   std::string path_;
-  cv::VideoCapture capture_;
+  std::unique_ptr<VideoDecoder> decoder_;
   VideoInfo info_;
   int next_ = 0;
 };
@@ -147,9 +113,9 @@ class ImageFolderSource : public VideoSource {
     if (index < 0 || index >= static_cast<int>(files_.size())) {
       throw InputError::In(path_, "frame " + std::to_string(index) + " is out of range");
     }
-    const cv::Mat mat = cv::imread(files_[index], cv::IMREAD_UNCHANGED);
-    if (mat.empty()) throw InputError::In(files_[index], "cannot be read as an image");
-    VideoFrame frame = FromMat(mat, files_[index]);
+    VideoFrame frame;
+    std::string error;
+    if (!Codecs().read_image(files_[index], &frame, &error)) throw InputError::In(files_[index], error);
     if (info_.width > 0 && (frame.width != info_.width || frame.height != info_.height)) {
       throw InputError::In(files_[index], "is " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
                                               "; the folder's first image is " + std::to_string(info_.width) + "x" +
@@ -176,7 +142,7 @@ std::unique_ptr<VideoSource> OpenVideo(const std::string& path) {
   std::string extension = fs::path(path).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
   if (extension == ".cine") return OpenCineVideo(path);
-  return std::make_unique<OpenCvVideoSource>(path);
+  return std::make_unique<DecodedVideoSource>(path);
 }
 
 std::vector<std::uint8_t> ToEightBit(const VideoFrame& frame) {

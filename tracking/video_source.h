@@ -9,14 +9,9 @@
 #include <string>
 #include <vector>
 
-namespace hoverlab {
+#include "codecs/codecs.h"  // VideoFrame
 
-struct VideoFrame {
-  int width = 0, height = 0;
-  int bit_depth = 8;                   // significant bits per pixel (8, 10, 12, 14, 16)
-  std::vector<std::uint16_t> pixels;   // row-major, top row first, grey
-  std::uint16_t at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x]; }
-};
+namespace hoverlab {
 
 struct VideoInfo {
   int width = 0, height = 0;

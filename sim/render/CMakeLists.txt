@@ -5,7 +5,6 @@ find_library(MGL_LIBRARY mgl REQUIRED)
 find_path(MGL_INCLUDE_DIR mgl2/mgl.h REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-include(${PROJECT_SOURCE_DIR}/cmake/opencv_subset.cmake)
 
 add_library(hoverlab_render
   line_plot.cpp
@@ -19,7 +18,7 @@ add_library(hoverlab_render
   synthetic_trial.cpp
   isosurface.cpp
   replay_views.cpp)
-target_link_libraries(hoverlab_render PUBLIC hoverlab_core hoverlab_model hoverlab_calib
-                                      PRIVATE ${MGL_LIBRARY} PkgConfig::OSMESA ${OPENCV_SUBSET_LIBRARIES})
-target_include_directories(hoverlab_render SYSTEM PRIVATE ${MGL_INCLUDE_DIR} ${OPENCV_INCLUDE_DIR})
+target_link_libraries(hoverlab_render PUBLIC hoverlab_core hoverlab_codecs hoverlab_model hoverlab_calib
+                                      PRIVATE ${MGL_LIBRARY} PkgConfig::OSMESA)
+target_include_directories(hoverlab_render SYSTEM PRIVATE ${MGL_INCLUDE_DIR})
 hoverlab_target_defaults(hoverlab_render)

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
 #include <random>
 
+#include "codecs/codecs.h"
 #include "core/input_error.h"
 
 namespace hoverlab {
@@ -31,14 +31,10 @@ GreyImage AverageImages(const std::vector<GreyImage>& images) {
 }
 
 void WritePng(const GreyImage& image, const std::string& path) {
-  const cv::Mat mat(image.height, image.width, CV_8UC1, const_cast<std::uint8_t*>(image.pixels.data()));
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, mat);
-  } catch (const cv::Exception& e) {
-    throw InputError::In(path, std::string("cannot write the image: ") + e.what());
+  std::string error;
+  if (!Codecs().write_image(path, image.width, image.height, image.pixels.data(), &error)) {
+    throw InputError::In(path, error);
   }
-  if (!ok) throw InputError::In(path, "cannot write the image");
 }
 
 }  // namespace hoverlab
