@@ -19,10 +19,11 @@ add_custom_target(hoverlab_unit_tests)
 # function-local static): each such suite is a single CTest test running all of its tests in one
 # process, where discovery's one process per test would compute the result once per test.
 # REST_IN_ONE_PROCESS makes the binary's other tests one CTest test too (named after the binary):
-# for binaries whose start is the expensive part. Those linking OpenCV's video and image codecs
-# and OSMesa load ≈ 270 shared libraries, 0.7 s a process before main (release; render_test's 18
-# tests took 10.8 s as 18 processes, 2.6 s as one; tracking_test's 48 besides the point tracker
-# 24 s against 1.6 s).
+# for binaries whose start is the expensive part. Those that linked OpenCV's video and image
+# codecs and OSMesa loaded ≈ 270 shared libraries, 0.7 s a process before main (release;
+# render_test's 18 tests took 10.8 s as 18 processes, 2.6 s as one; tracking_test's 48 besides the
+# point tracker 24 s against 1.6 s). The codecs now load on first use (codecs/codecs.h), but
+# tracking_test links them for its reference images and both still open them in most tests.
 function(hoverlab_test_binary name)
   cmake_parse_arguments(ARG "REST_IN_ONE_PROCESS" "LABEL;PROCESSORS;ENVIRONMENT" "SOURCES;LIBS;ONE_PROCESS" ${ARGN})
   if(NOT ARG_PROCESSORS)
