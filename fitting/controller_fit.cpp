@@ -70,40 +70,46 @@ struct PitchResiduals {
   }
 };
 
-// The residuals as a function of the N free parameters only (the others held at BASE), so that the
-// automatic derivatives carry N partials, not kFitParameterCount.
-template <int N>
+// The residuals as a function of the free parameters FREE only (the others held at BASE), so that
+// the automatic derivatives carry as many partials as there are free parameters, not
+// kFitParameterCount. One block of free.size() parameters.
 struct FreeResiduals {
   PitchResiduals residuals;
   FitVector base;
   std::vector<int> free;
 
   template <typename T>
-  bool operator()(const T* x, T* out) const {
+  bool operator()(const T* const* x, T* out) const {
     std::array<T, kFitParameterCount> p;
     for (int k = 0; k < kFitParameterCount; ++k) p[k] = T(base[k]);
-    for (int a = 0; a < N; ++a) p[free[a]] = x[a];
+    for (std::size_t a = 0; a < free.size(); ++a) p[free[a]] = x[0][a];
     return residuals(p.data(), out);
   }
 };
 
-template <int N>
-ceres::CostFunction* MakeCost(const PitchResiduals& residuals, const FitVector& base, const std::vector<int>& free) {
-  return new ceres::AutoDiffCostFunction<FreeResiduals<N>, ceres::DYNAMIC, N>(
-      new FreeResiduals<N>{residuals, base, free}, static_cast<int>(residuals.rows.size()));
-}
+// Each Jet width is one more instantiation of the whole templated flight model, so the derivatives
+// come in three widths rather than one per free count: the narrowest of kJetWidths that holds them
+// all, in one pass, the unused partials zero. With a width per count this file took 39 s to compile
+// at -O3 and 84 s under the sanitizers, with these three 12 s and 26 s; the fits run ≈ 4 % slower
+// (tests/fitting), one width of 12 ≈ 18 % slower.
+constexpr std::array<int, 3> kJetWidths{4, 8, kFitParameterCount};
+static_assert(kJetWidths.back() == kFitParameterCount);
 
-template <int... N>
-ceres::CostFunction* MakeCost(const PitchResiduals& residuals, const FitVector& base, const std::vector<int>& free,
-                              std::integer_sequence<int, N...>) {
-  ceres::CostFunction* cost = nullptr;
-  ((static_cast<int>(free.size()) == N + 1 ? (cost = MakeCost<N + 1>(residuals, base, free), true) : false) || ...);
+template <int Width>
+ceres::CostFunction* MakeCostOfWidth(const PitchResiduals& residuals, const FitVector& base,
+                                     const std::vector<int>& free) {
+  auto* cost = new ceres::DynamicAutoDiffCostFunction<FreeResiduals, Width>(new FreeResiduals{residuals, base, free});
+  cost->AddParameterBlock(static_cast<int>(free.size()));
+  cost->SetNumResiduals(static_cast<int>(residuals.rows.size()));
   return cost;
 }
 
 // The cost function of the parameters listed in FREE (1 to kFitParameterCount of them).
 ceres::CostFunction* MakeCost(const PitchResiduals& residuals, const FitVector& base, const std::vector<int>& free) {
-  return MakeCost(residuals, base, free, std::make_integer_sequence<int, kFitParameterCount>{});
+  const int n = static_cast<int>(free.size());
+  if (n <= kJetWidths[0]) return MakeCostOfWidth<kJetWidths[0]>(residuals, base, free);
+  if (n <= kJetWidths[1]) return MakeCostOfWidth<kJetWidths[1]>(residuals, base, free);
+  return MakeCostOfWidth<kJetWidths[2]>(residuals, base, free);
 }
 
 std::vector<int> FreeIndices(const std::array<bool, kFitParameterCount>& free) {
