@@ -18,7 +18,7 @@ include(cmake/warnings.cmake)
 # implementation, Eigen, Ceres, nlohmann/json, gtest) are compiled once per batch instead of once
 # per file. Clean builds (CI) get faster; incremental ones recompile a whole batch, so turn it off
 # while editing one file at a time.
-option(HOVERLAB_UNITY_BUILD "Compile sources in batches of 8" ON)
+option(HOVERLAB_UNITY_BUILD "Compile sources in batches (of 8, or one per target below)" ON)
 if(HOVERLAB_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON)
   set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
@@ -42,3 +42,14 @@ add_subdirectory(app)
 
 enable_testing()
 add_subdirectory(tests)
+
+# One batch for the targets whose sources share most of their compiled code (CLI11's and
+# nlohmann/json's inline functions, Eigen's and Ceres's solvers): each batch generates that code
+# again. Measured under the sanitizers, each target's batches against one file of all its sources,
+# compiled side by side: hoverlab 156 → 86 s, app_test 71 → 35 s, hoverlab_calib 92 → 68 s,
+# calib_test 48 → 28 s, hoverlab_flight 80 → 64 s. The others gain nothing from it (hoverlab_cfd
+# 168 → 176 s, flight_test 94 → 93 s, hoverlab_render 31 → 34 s) and keep their batches, which
+# the two cores compile in parallel.
+if(HOVERLAB_UNITY_BUILD)
+  set_target_properties(hoverlab app_test hoverlab_calib calib_test hoverlab_flight PROPERTIES UNITY_BUILD_BATCH_SIZE 0)
+endif()
