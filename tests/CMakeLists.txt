@@ -14,7 +14,10 @@ add_custom_target(hoverlab_unit_tests)
 # One test binary per library; every test carries a CTest label (unit, validation or slow).
 # PROCESSORS: the OpenMP threads a test keeps busy, so that `ctest -j` does not run two of them on
 # the same cores (two 2-thread cavity runs side by side on the 2-core machine took 3.5× as long,
-# waiting at barriers).
+# waiting at barriers). The CFD validation tests run one thread each: their grids are too small for
+# a second thread to pay (release, this machine: the two cavities 66.6 s on one thread against
+# 79.6 s on two, the vortex ring 22.4 core-seconds against 33.9, the CFD derivatives 5.7 against
+# 9.1), so they share the two cores with the other tests instead of taking both.
 # ONE_PROCESS names suites whose tests share one expensive result computed once per process (a
 # function-local static): each such suite is a single CTest test running all of its tests in one
 # process, where discovery's one process per test would compute the result once per test.
@@ -124,7 +127,7 @@ hoverlab_test_binary(cfd_test LABEL unit
   SOURCES cfd/grid_test.cpp cfd/multigrid_test.cpp cfd/taylor_green_test.cpp cfd/immersed_boundary_test.cpp
           cfd/boundary_test.cpp cfd/case_file_test.cpp cfd/surface_forces_test.cpp
   LIBS hoverlab_cfd)
-hoverlab_test_binary(cfd_validation_test LABEL validation PROCESSORS 2
+hoverlab_test_binary(cfd_validation_test LABEL validation
   SOURCES cfd/cavity_test.cpp cfd/vortex_ring_test.cpp
   LIBS hoverlab_cfd)
 # The sphere at Re 100 takes 10-15 minutes on the 2-core machine (1820 steps of 276k cells): by hand
@@ -174,7 +177,7 @@ target_compile_definitions(replay_test PRIVATE HOVERLAB_EXE="$<TARGET_FILE:hover
 add_dependencies(replay_test hoverlab)
 
 # hoverlab derivatives --aero cfd end to end on the 24³ tiny moth (seven CFD runs; validation).
-hoverlab_test_binary(cfd_derivatives_cli_test LABEL validation PROCESSORS 2 SOURCES app/cfd_derivatives_cli_test.cpp
+hoverlab_test_binary(cfd_derivatives_cli_test LABEL validation SOURCES app/cfd_derivatives_cli_test.cpp
                      LIBS hoverlab_flight)
 target_compile_definitions(cfd_derivatives_cli_test PRIVATE HOVERLAB_EXE="$<TARGET_FILE:hoverlab>"
                                                              HOVERLAB_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
