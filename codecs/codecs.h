@@ -1,4 +1,5 @@
-// Image and video files through OpenCV's codecs, in a module opened on first use (DESIGN.md §2).
+// Image and video files through OpenCV's codecs (DESIGN.md §7), in a module opened on first use.
+// DESIGN.md §2 does not list the folder yet; README.md's layout does.
 // OpenCV's imgcodecs and videoio bring ≈ 250 shared libraries (FFmpeg, GDAL, GDCM, GStreamer, ...)
 // whose loading took 0.23 s of the 0.34 s that every `hoverlab` start cost before main, whether or
 // not the command touched an image (2026-12-14); linked into the module
