@@ -509,6 +509,22 @@ ControllerFit FitController(const ReducedModel& model, const MeasuredPitch& meas
     }
   }
 
+  // A perturbation the trial cannot tell from none: the controller never acted on anything the
+  // data show, whatever the covariance of its parameters says.
+  if (fit.covariance_ok) {
+    bool perturbed = false;
+    for (int k : {kInitialTiltDeg, kPulseMomentStar, kPulseForceXStar, kPulseForceZStar}) {
+      perturbed = perturbed || (options.free[k] ? std::abs(fit.estimate[k]) > 1.96 * fit.standard_error[k]
+                                                : fit.estimate[k] != 0);
+    }
+    if (!perturbed) {
+      fit.identifiable = false;
+      fit.warnings.push_back(
+          "the trial's perturbation is not told from none (the 95 % intervals of the free initial tilt and "
+          "pulse hold zero): the controller's parameters then fit the noise; no controller is identified");
+    }
+  }
+
   // 4. Bootstrap over wingbeats.
   if (bootstrap > 0) {
     const int wingbeats = static_cast<int>(std::floor(duration_wingbeats)) + 1;

@@ -20,7 +20,11 @@
 // kinematics are smoothed and splined, so neighbouring frames are not independent). 95 % intervals
 // are ±1.96 standard errors. The fit is reported unidentifiable when the covariance is
 // rank-deficient, or when a controller parameter's interval is wider than the whole range of the
-// study's maps (G_C* 0.29, G_V* 4.35, t_C* 1, t_V* 20): the data then say nothing about it. An
+// study's maps (G_C* 0.29, G_V* 4.35, t_C* 1, t_V* 20): the data then say nothing about it; or
+// when the trial's perturbation is not told from none (every free perturbation parameter's interval
+// holds zero, and no fixed one is non-zero): a near-zero tilt then lets a fast controller grow an
+// oscillation that follows the noise, and the covariance looks tight around gains the trial never
+// exercised (a hover-only trial of 5 wingbeats was reported identified without this). An
 // optional bootstrap over wingbeats (resampling whole wingbeats with replacement, each resample
 // polished from the estimate) gives percentile intervals as a check on the linearised ones.
 #pragma once

@@ -86,10 +86,15 @@ TEST(ControllerFit, TrialWithoutPerturbationIsUnidentifiable) {
   const ReducedModel model = testing::DefaultReducedModel();
   FitVector truth = testing::CaseOneTruth();
   truth[kInitialTiltDeg] = 0;  // the moth just hovers: the controller never acts
-  const MeasuredPitch measured = testing::SyntheticPitch(model, truth, 20, 0.5, 5);
+  // Five wingbeats, noise seed 5: the covariance is full rank and every controller interval
+  // narrower than the study's maps (G_C* 0.167 ± 0.068, G_V* 0.16 ± 1.4, t_C* 0.43 ± 0.10, t_V* 2.3
+  // ± 7.5, with a fitted tilt of −0.03 ± 0.19°), so only the perturbation check calls it unidentified
+  // (at 20 wingbeats seeds 5 and 7 are rank-deficient or wider than the maps, seed 6 is not).
+  const MeasuredPitch measured = testing::SyntheticPitch(model, truth, 5, 0.5, 5);
   const ControllerFit fit = FitController(model, measured, OffStart(), TiltFitOptions());
   EXPECT_FALSE(fit.identifiable);
-  EXPECT_FALSE(fit.warnings.empty());
+  ASSERT_FALSE(fit.warnings.empty());
+  EXPECT_NE(fit.warnings.back().find("perturbation is not told from none"), std::string::npos) << fit.warnings.back();
 }
 
 TEST(ControllerFit, RefusesATrialShorterThanTheLatencies) {
