@@ -433,6 +433,32 @@ PlateCoefficients RunTranslatingPlate(const PlateSettings& s) {
 // and at 32 steps per chord it still collapsed (0.71). Adding dt ∇φⁿ to the solid points before
 // the projection (so that the projection returns them to the wall's velocity) gave 1.27 (1.37)
 // at 64 and 0.62 at 32 steps per chord.
+// Faces closed gradually instead (2026-12-14; the code is on the branch
+// experiment/pressure-apertures, not on main): each velocity point within a cell of a surface gets
+// the open fraction A = clamp(½ + s/h) of its face (s its signed distance to the surface), the
+// Poisson operator's face coefficients are scaled by A, and either (a) each face's flux in the
+// divergence is the cut-cell A u + (1 − A) u_body, or (b) the divergence stays that of u and the
+// correction on a face is scaled by A (closed faces keep their ghost values). Solved by flexible CG
+// preconditioned by Gauss–Seidel on the cells next to covered faces around one V-cycle of the open
+// Laplacian (15–18 iterations; the V-cycle alone stalls at a residual of 1e-2–1e-1 within 200,
+// blind to the cells that a nearly closed face almost cuts off). c/h 8, 2 cells thick, 64 steps
+// per chord, one thread, surface integral (walls) [open faces, the default]:
+//   revolving 45°: (a) C_L 1.10 (1.19), C_D 1.52 (1.75); (b) C_L 1.16 (1.24), C_D 1.53 (1.75);
+//     (b) with the ghost values re-imposed after the projection: C_L 1.23 (1.32), C_D 1.63 (1.86),
+//     normal force 2.02 (2.25) against Dickinson's 2.48 [C_L 0.99 (1.01), C_D 1.42 (1.65)];
+//   revolving 20°: (a) C_L 0.33 (0.44), C_D 0.44 (0.56), the same with re-imposed ghosts or with A
+//     from the face's true cut fraction; (b) C_L 0.65 (1.03), C_D 0.56 (0.62) [0.69 (0.98), 0.55];
+//   translating 45°, (a): C_L 1.29 (1.33), C_D 1.60 (1.80) [1.13 (1.17), 1.49 (1.74)], surface and
+//     walls now agreeing sample by sample (1.36 and 1.37 at 2 chords against 1.63 and 2.63), the
+//     ±20 % oscillation at the rate the plate crosses cells unchanged;
+//   the fixed-body moth at 64³, wingbeats 1–3, F̄_z/W: (a) 0.710 (0.733), 0.531 (0.528), 0.546
+//     (0.544) [0.670 (0.630), 0.525 (0.455), 0.535 (0.470)]: the control volume meets the surface
+//     integral, the surface integral's lift hardly moves; 2.4 × the run time (56 against 24 s per
+//     wingbeat); (b) diverges within 166 steps (345 with re-imposed ghosts): cells inside the body
+//     joined to the fluid by nearly closed faces, whose divergence counts the ghost values at full
+//     weight, drive 7–13 m/s through a neighbouring face of A ≈ 0.76 in the first three steps.
+// So no variant meets the fits at both angles, and the one the moth can run, (a), costs the 20°
+// lift half its value; not kept.
 PlateCoefficients RunRevolvingPlate(const PlateSettings& s) {
   const double c = 1, rho = 1, U = 1, nu = U * c / s.reynolds;
   // The wing in mean chords: the rectangle of span 4 c from r₀ = c/2, or the moth's.
