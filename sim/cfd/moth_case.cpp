@@ -76,15 +76,7 @@ nlohmann::json MothSetupToJson(const MothCfdSetup& s) {
   }
   if (s.motion == MothCfdSetup::Motion::kFree) {
     j["velocity_m_s"] = {s.velocity_m_s.x(), s.velocity_m_s.y()};
-    nlohmann::json c;
-    c["type"] = ControllerTypeName(s.controller.type);
-    if (s.controller.type == ControllerType::kNeurosensory) {
-      c["G_C_star"] = s.controller.G_C_star;
-      c["G_V_star"] = s.controller.G_V_star;
-      c["t_C_star"] = s.controller.t_C_star;
-      c["t_V_star"] = s.controller.t_V_star;
-    }
-    j["controller"] = c;
+    j["controller"] = nlohmann::json(ControllerSettingsToJson(s.controller));
     j["dof"] = s.dof;
   }
   j["initial_tilt_deg"] = s.initial_tilt_deg;

@@ -98,6 +98,18 @@ PerturbationSpec ReadPerturbation(const JsonObject& p) {
 
 ControllerSettings ReadControllerSettings(const JsonObject& controller) { return ReadController(controller); }
 
+nlohmann::ordered_json ControllerSettingsToJson(const ControllerSettings& controller) {
+  nlohmann::ordered_json c;
+  c["type"] = ControllerTypeName(controller.type);
+  if (controller.type == ControllerType::kNeurosensory) {
+    c["G_C_star"] = controller.G_C_star;
+    c["G_V_star"] = controller.G_V_star;
+    c["t_C_star"] = controller.t_C_star;
+    c["t_V_star"] = controller.t_V_star;
+  }
+  return c;
+}
+
 FlightRunOptions Scenario::RunOptions() const {
   FlightRunOptions options;
   options.duration_wingbeats = duration_wingbeats;
@@ -158,15 +170,7 @@ nlohmann::ordered_json ScenarioToJson(const Scenario& s) {
   j["model"] = std::filesystem::absolute(s.model_path).lexically_normal().string();
   j["derivatives"] = std::filesystem::absolute(s.derivatives_path).lexically_normal().string();
   j["aerodynamics"] = s.aerodynamics;
-  nlohmann::ordered_json c;
-  c["type"] = ControllerTypeName(s.controller.type);
-  if (s.controller.type == ControllerType::kNeurosensory) {
-    c["G_C_star"] = s.controller.G_C_star;
-    c["G_V_star"] = s.controller.G_V_star;
-    c["t_C_star"] = s.controller.t_C_star;
-    c["t_V_star"] = s.controller.t_V_star;
-  }
-  j["controller"] = c;
+  j["controller"] = ControllerSettingsToJson(s.controller);
   nlohmann::ordered_json p;
   p["initial_tilt_deg"] = s.perturbation.initial_tilt_deg;
   if (!s.perturbation.release_velocity_m_s.isZero())

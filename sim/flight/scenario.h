@@ -68,6 +68,8 @@ Scenario LoadScenario(const std::string& path);
 // The "controller" object of a scenario (type, and for neurosensory the four normalised gains and
 // latencies), also read by the CFD's moth cases; throws InputError naming the key.
 ControllerSettings ReadControllerSettings(const JsonObject& controller);
+// The same object written back (what ReadControllerSettings reads).
+nlohmann::ordered_json ControllerSettingsToJson(const ControllerSettings& controller);
 // The effective scenario, as written next to every output.
 nlohmann::ordered_json ScenarioToJson(const Scenario& scenario);
 
