@@ -457,6 +457,9 @@ PlateCoefficients RunTranslatingPlate(const PlateSettings& s) {
 //     wingbeat); (b) diverges within 166 steps (345 with re-imposed ghosts): cells inside the body
 //     joined to the fluid by nearly closed faces, whose divergence counts the ghost values at full
 //     weight, drive 7–13 m/s through a neighbouring face of A ≈ 0.76 in the first three steps.
+// A hybrid, (a) on the points inside a body (A < ½) and (b) on the fluid points, with re-imposed
+// ghosts, runs the moth (0.635 (0.697), 0.478 (0.512) in wingbeats 1–2) but gives the revolving
+// plate at 45° no more than the open faces: C_L 1.01 (1.11), C_D 1.40 (1.65).
 // So no variant meets the fits at both angles, and the one the moth can run, (a), costs the 20°
 // lift half its value; not kept.
 PlateCoefficients RunRevolvingPlate(const PlateSettings& s) {
