@@ -460,6 +460,9 @@ PlateCoefficients RunTranslatingPlate(const PlateSettings& s) {
 // A hybrid, (a) on the points inside a body (A < ½) and (b) on the fluid points, with re-imposed
 // ghosts, runs the moth (0.635 (0.697), 0.478 (0.512) in wingbeats 1–2) but gives the revolving
 // plate at 45° no more than the open faces: C_L 1.01 (1.11), C_D 1.40 (1.65).
+// (b) with re-imposed ghosts and every aperture below ¼ closed (no nearly cut-off cells): the
+// plate at 45° keeps most of the gain, C_L 1.20 (1.26), C_D 1.62 (1.97), and the moth runs two
+// wingbeats, 0.728 (0.769), 0.527 (0.545), but diverges at step 842: the moth's lift hardly moves.
 // So no variant meets the fits at both angles, and the one the moth can run, (a), costs the 20°
 // lift half its value; not kept.
 PlateCoefficients RunRevolvingPlate(const PlateSettings& s) {
