@@ -444,7 +444,10 @@ PlateCoefficients RunTranslatingPlate(const PlateSettings& s) {
 // blind to the cells that a nearly closed face almost cuts off). c/h 8, 2 cells thick, 64 steps
 // per chord, one thread, surface integral (walls) [open faces, the default]:
 //   revolving 45°: (a) C_L 1.10 (1.19), C_D 1.52 (1.75); (b) C_L 1.16 (1.24), C_D 1.53 (1.75);
-//     (b) with the ghost values re-imposed after the projection: C_L 1.23 (1.32), C_D 1.63 (1.86),
+//     (b) with the ghost values re-imposed after the projection and A from the face's true cut
+//     fraction (clamp(½ + s/w), w = (|n_t1| + |n_t2|) h the width the surface sweeps across the
+//     face, n_t the surface normal's components in the face's plane; so are the hybrid and the
+//     floor below, and the moth's 345 steps): C_L 1.23 (1.32), C_D 1.63 (1.86),
 //     normal force 2.02 (2.25) against Dickinson's 2.48 [C_L 0.99 (1.01), C_D 1.42 (1.65)];
 //   revolving 20°: (a) C_L 0.33 (0.44), C_D 0.44 (0.56), the same with re-imposed ghosts or with A
 //     from the face's true cut fraction; (b) C_L 0.65 (1.03), C_D 0.56 (0.62) [0.69 (0.98), 0.55];
